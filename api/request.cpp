@@ -668,7 +668,8 @@ ParseResult parse_plan_request(const json& body, const RequestLimits& limits) {
     check_reachability(problem, errors);
   }
   if (!errors.empty()) return invalid_request(errors);
-  return PlanRequest{std::move(problem), options.plan, options.timeout_ms};
+  std::vector<RobotMotion> motion(static_cast<std::size_t>(problem.robot_count()));
+  return PlanRequest{std::move(problem), options.plan, options.timeout_ms, std::nullopt, std::move(motion)};
 }
 
 namespace {

@@ -1,6 +1,8 @@
 #pragma once
 
+#include <optional>
 #include <string>
+#include <vector>
 #include <string_view>
 #include <variant>
 
@@ -9,6 +11,7 @@
 #include "api/error.hpp"
 #include "core/options.hpp"
 #include "core/problem.hpp"
+#include "core/world/map_frame.hpp"
 
 namespace gridsweep::api {
 
@@ -23,10 +26,20 @@ struct RequestLimits {
 
 /// A request that passed every check: a valid core problem, the options with
 /// every default filled in, and the deadline the client asked for (capped).
+/// How a robot moves in metres; only the response's estimates use it.
+struct RobotMotion {
+  std::optional<double> speed_m_per_s;
+  double turn_time_s = 0.0;  ///< time a turn of 90 degrees costs
+};
+
 struct PlanRequest {
   Problem problem;
   PlanOptions options;
   int timeout_ms = 30'000;
+  /// Set when the map came in world units (occupancy or image); the
+  /// response then adds figures in metres.
+  std::optional<MapFrame> frame;
+  std::vector<RobotMotion> motion;  ///< one per robot, request order
 };
 
 using ParseResult = std::variant<PlanRequest, ProblemDetails>;

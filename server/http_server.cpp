@@ -366,8 +366,10 @@ void HttpService::log_access(const httplib::Request& req, const httplib::Respons
   const std::string method = known ? req.method : "OTHER";
   const std::string route = route_label(req.path);
   const std::size_t bytes = res.content_provider_ ? res.content_length_ : res.body.size();
-  std::string request_id = res.get_header_value("X-Request-Id");
-  if (request_id.empty()) request_id = "-";
+  // Built in one expression: assigning "-" afterwards trips a GCC 12
+  // -Wrestrict false positive in the inlined string copy.
+  const std::string id_header = res.get_header_value("X-Request-Id");
+  const std::string request_id = id_header.empty() ? std::string("-") : id_header;
   metrics_.count_request(method, route, res.status);
   // The peer is the socket's: httplib also sets REMOTE_ADDR headers, which a
   // client can forge by sending them first.
