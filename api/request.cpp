@@ -669,7 +669,8 @@ ParseResult parse_plan_request(const json& body, const RequestLimits& limits) {
   }
   if (!errors.empty()) return invalid_request(errors);
   std::vector<RobotMotion> motion(static_cast<std::size_t>(problem.robot_count()));
-  return PlanRequest{std::move(problem), options.plan, options.timeout_ms, std::nullopt, std::move(motion)};
+  return PlanRequest{std::move(problem), options.plan, options.timeout_ms,
+                     std::nullopt,       "map",        std::move(motion)};
 }
 
 namespace {

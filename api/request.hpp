@@ -2,9 +2,9 @@
 
 #include <optional>
 #include <string>
-#include <vector>
 #include <string_view>
 #include <variant>
+#include <vector>
 
 #include <nlohmann/json_fwd.hpp>
 
@@ -39,6 +39,7 @@ struct PlanRequest {
   /// Set when the map came in world units (occupancy or image); the
   /// response then adds figures in metres.
   std::optional<MapFrame> frame;
+  std::string frame_id = "map";     ///< the map frame's name (ROS frame_id, VDA 5050 mapId)
   std::vector<RobotMotion> motion;  ///< one per robot, request order
 };
 
