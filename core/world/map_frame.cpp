@@ -35,13 +35,15 @@ std::optional<Cell> cell_at(const MapFrame& frame, Point2D point) {
   const double col = std::floor(local.x / frame.cell_m);
   const double row_from_bottom = std::floor(local.y / frame.cell_m);
   if (!std::isfinite(col) || !std::isfinite(row_from_bottom)) return std::nullopt;
-  if (col < 0 || col >= frame.cols || row_from_bottom < 0 || row_from_bottom >= frame.rows) return std::nullopt;
+  if (col < 0 || col >= frame.cols || row_from_bottom < 0 || row_from_bottom >= frame.rows)
+    return std::nullopt;
   return Cell{frame.rows - 1 - static_cast<int>(row_from_bottom), static_cast<int>(col)};
 }
 
 double heading(const MapFrame& frame, Cell from, Cell to) {
   // Rows grow downwards, y grows upwards.
-  const double local = std::atan2(static_cast<double>(from.row - to.row), static_cast<double>(to.col - from.col));
+  const double local =
+      std::atan2(static_cast<double>(from.row - to.row), static_cast<double>(to.col - from.col));
   return std::remainder(local + frame.origin.yaw, 2.0 * std::numbers::pi);
 }
 
