@@ -5,6 +5,8 @@
 #   ./scripts/test.sh                          everything
 #   GRIDSWEEP_TEST_STAGES="fast asan" ./...    only these stages (setup always runs)
 #   GRIDSWEEP_FUZZ_SECONDS=300 ./...           fuzz longer (default 120)
+#   GRIDSWEEP_SOAK=1 ./...                     also the 10-minute soak (not run by default)
+#   GRIDSWEEP_SOAK_SECONDS=120 ./...           a shorter soak
 #
 # The sanitized runs cap the generated-map property tests at 25 maps
 # (GRIDSWEEP_PROPERTY_MAPS): they look for memory faults there, and the full
@@ -14,6 +16,7 @@
 # unit, api, server, fuzz), tsan (ThreadSanitizer: server), fuzz (libFuzzer on
 # the request parser), format (clang-format), tidy (clang-tidy), container
 # (builds and runs the image). A label with no tests yet is skipped, not failed.
+# Optional: soak (bench/load/soak.py on build/: RSS, fds, /metrics under load).
 set -uo pipefail
 cd "$(dirname "$0")/.."
 source scripts/lib/stages.sh
@@ -21,6 +24,9 @@ source scripts/lib/sources.sh
 
 all_stages="fast asan tsan fuzz format tidy container"
 wanted_stages=${GRIDSWEEP_TEST_STAGES:-$all_stages}
+# The soak takes 10 minutes of wall time, so only a request adds it.
+optional_stages="soak"
+[ "${GRIDSWEEP_SOAK:-0}" = 1 ] && wanted_stages="$wanted_stages soak"
 jobs=$(nproc)
 ctest_jobs=${GRIDSWEEP_CTEST_JOBS:-$jobs}
 fuzz_seconds=${GRIDSWEEP_FUZZ_SECONDS:-120}
@@ -121,8 +127,13 @@ stage_container() {
   run_ctest build -L '^container$'
 }
 
+stage_soak() {
+  cmake --build build -j"$jobs" --target gridsweep &&
+    bench/load/soak.py --build build --seconds "${GRIDSWEEP_SOAK_SECONDS:-600}"
+}
+
 run_stage setup ./scripts/setup.sh || { print_summary; exit 1; }
-for name in $all_stages; do
+for name in $all_stages $optional_stages; do
   case " $wanted_stages " in
     *" $name "*) run_stage "$name" "stage_$name" ;;
   esac
