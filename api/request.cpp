@@ -5,12 +5,16 @@
 #include <climits>
 #include <cmath>
 #include <map>
+#include <numbers>
 #include <optional>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
 #include "api/json_pointer.hpp"
+#include "api/maps/map_server.hpp"
+#include "api/maps/pgm.hpp"
+#include "core/world/occupancy.hpp"
 
 namespace gridsweep::api {
 
@@ -82,7 +86,10 @@ std::string describe(const json& value) {
 }
 
 std::string display_id(const std::string& id) {
-  return "'" + std::string(clip_utf8(id, 40)) + (id.size() > 40 ? "...'" : "'");
+  // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) on "'" + str.
+  std::string out = "'";
+  out.append(clip_utf8(id, 40)).append(id.size() > 40 ? "...'" : "'");
+  return out;
 }
 
 std::string robot_label(const std::optional<std::string>& id, const std::string& path) {
@@ -367,11 +374,11 @@ ParsedOptions parse_options(const json* options, const RequestLimits& limits, Er
 
 // ---- map ---------------------------------------------------------------
 
-std::optional<long long> read_dimension(const json& map, const char* name, std::string_view meaning,
-                                        Errors& errors) {
-  const std::string path = child("/map", name);
-  const auto it = map.find(name);
-  if (it == map.end()) {
+std::optional<long long> read_dimension(const json& object, const std::string& parent, const char* name,
+                                        std::string_view meaning, Errors& errors) {
+  const std::string path = child(parent, name);
+  const auto it = object.find(name);
+  if (it == object.end()) {
     errors.add(path, "is required: " + std::string(meaning));
     return std::nullopt;
   }
@@ -416,8 +423,8 @@ bool check_row(const json& row, const std::string& path, std::optional<long long
 
 std::optional<Grid> parse_cells_map(const json& map, const RequestLimits& limits, Errors& errors) {
   reject_unknown_fields(map, "/map", "map", {"rows", "cols", "cells"}, errors);
-  const auto rows = read_dimension(map, "rows", "the number of rows of cells", errors);
-  const auto cols = read_dimension(map, "cols", "the number of cells in each row", errors);
+  const auto rows = read_dimension(map, "/map", "rows", "the number of rows of cells", errors);
+  const auto cols = read_dimension(map, "/map", "cols", "the number of cells in each row", errors);
   if (rows && cols &&
       (*rows > limits.max_cells || *cols > limits.max_cells || *rows * *cols > limits.max_cells)) {
     errors.add("/map", "has " + std::to_string(*rows) + "x" + std::to_string(*cols) +
@@ -447,15 +454,333 @@ std::optional<Grid> parse_cells_map(const json& map, const RequestLimits& limits
   return Grid(static_cast<int>(*rows), static_cast<int>(*cols), std::move(blocked));
 }
 
-// The one place that decides which form of map a request uses.
-std::optional<Grid> parse_map(const json& map, const RequestLimits& limits, Errors& errors) {
-  if (!map.is_object()) {
-    errors.add("/map", "must be an object with rows, cols and cells, got " + describe(map));
+// ---- maps in world units -----------------------------------------------
+
+constexpr double kMinMetres = 0.0001;   // the smallest pixel or coverage cell, 0.1 mm
+constexpr double kMaxMetres = 1000.0;   // the largest
+constexpr double kMaxCoordinate = 1e9;  // metres from the map frame's origin
+constexpr std::size_t kMaxFrameIdBytes = 100;
+
+// A map as the rest of the request sees it. `world` is set for occupancy
+// and image maps even when they are invalid, so that robots are read by
+// the rules of that kind of map; frame and raster are set once the
+// coverage grid is built.
+struct ParsedMap {
+  std::optional<Grid> grid;
+  bool world = false;
+  std::optional<MapFrame> frame;
+  std::string frame_id = "map";
+  std::optional<OccupancyRaster> raster;
+  bool unknown_is_free = false;
+};
+
+const json* find_field(const json& object, const char* name) {
+  const auto it = object.find(name);
+  return it == object.end() ? nullptr : &*it;
+}
+
+std::optional<double> required_number(const json& object, const std::string& parent, const char* name,
+                                      double lo, double hi, std::string_view meaning, Errors& errors) {
+  const json* value = find_field(object, name);
+  if (value == nullptr) {
+    errors.add(child(parent, name), "is required: " + std::string(meaning));
     return std::nullopt;
   }
-  if (map.contains("cells")) return parse_cells_map(map, limits, errors);
-  errors.add("/map/cells", "is required: one string per row, '.' for a free cell and '#' for an obstacle");
+  return number_in(*value, lo, hi, child(parent, name), errors);
+}
+
+std::optional<Pose2D> read_origin(const json& object, const std::string& parent, Errors& errors) {
+  const std::string path = child(parent, "origin");
+  const json* value = find_field(object, "origin");
+  if (value == nullptr) {
+    errors.add(path, "is required: [x, y, yaw] of the map's lower-left corner, in metres and radians");
+    return std::nullopt;
+  }
+  const auto in_range = [](const json& v, double limit) {
+    return v.is_number() && std::abs(v.get<double>()) <= limit;
+  };
+  if (value->is_array() && value->size() == 3 && in_range((*value)[0], kMaxCoordinate) &&
+      in_range((*value)[1], kMaxCoordinate) && in_range((*value)[2], 2.0 * std::numbers::pi)) {
+    return Pose2D{(*value)[0].get<double>(), (*value)[1].get<double>(), (*value)[2].get<double>()};
+  }
+  errors.add(path,
+             "must be [x, y, yaw]: metres within 1e9 of the frame's origin and a yaw from -2pi to 2pi "
+             "radians, got " +
+                 describe(*value));
   return std::nullopt;
+}
+
+struct Thresholds {
+  double occupied = 0.65;
+  double free = 0.25;
+};
+
+// Both thresholds default as map_server's map_saver writes them; a free
+// threshold above the occupied one would make the rules contradict.
+std::optional<Thresholds> read_thresholds(const json& object, const std::string& parent, Errors& errors) {
+  Thresholds out;
+  bool ok = true;
+  if (const json* v = find_field(object, "occupied_thresh")) {
+    const auto x = number_in(*v, 0.0, 1.0, child(parent, "occupied_thresh"), errors);
+    ok = x.has_value();
+    if (x) out.occupied = *x;
+  }
+  if (const json* v = find_field(object, "free_thresh")) {
+    const auto x = number_in(*v, 0.0, 1.0, child(parent, "free_thresh"), errors);
+    ok = x.has_value() && ok;
+    if (x) out.free = *x;
+  }
+  if (ok && out.free > out.occupied) {
+    errors.add(child(parent, "free_thresh"), "is " + format_number(out.free) + ", above occupied_thresh (" +
+                                                 format_number(out.occupied) +
+                                                 "); a pixel cannot be both free and occupied");
+    ok = false;
+  }
+  if (!ok) return std::nullopt;
+  return out;
+}
+
+std::optional<long long> checked_pixel_count(const json& occupancy, const RequestLimits& limits,
+                                             Errors& errors) {
+  const std::string parent = "/map/occupancy";
+  const auto width = read_dimension(occupancy, parent, "width", "the number of pixels in each row", errors);
+  const auto height = read_dimension(occupancy, parent, "height", "the number of rows of pixels", errors);
+  if (!width || !height) return std::nullopt;
+  if (*width > limits.max_map_pixels / *height) {
+    errors.add(parent, "is " + std::to_string(*width) + "x" + std::to_string(*height) +
+                           " pixels, more than the limit of " + std::to_string(limits.max_map_pixels));
+    return std::nullopt;
+  }
+  return *width * *height;
+}
+
+// The OccupancyGrid values, row 0 at the bottom as the raster keeps them.
+// Only the first bad value is named: a map holds millions of them.
+bool read_occupancy_data(const json& occupancy, long long count, const Thresholds& thresholds,
+                         OccupancyRaster& raster, Errors& errors) {
+  const std::string path = "/map/occupancy/data";
+  const json* data = find_field(occupancy, "data");
+  if (data == nullptr) {
+    errors.add(path, "is required: width * height values, row 0 at the bottom, -1 unknown, 0 to 100");
+    return false;
+  }
+  if (!data->is_array()) {
+    errors.add(path, "must be an array of integers from -1 to 100, got " + describe(*data));
+    return false;
+  }
+  if (static_cast<long long>(data->size()) != count) {
+    errors.add(path, "has " + std::to_string(data->size()) + " values, but width * height is " +
+                         std::to_string(count));
+    return false;
+  }
+  raster.pixels.reserve(static_cast<std::size_t>(count));
+  std::optional<std::size_t> first_bad;
+  std::size_t bad_count = 0;
+  for (std::size_t i = 0; i < data->size(); ++i) {
+    const auto value = as_integer((*data)[i]);
+    if (!value || *value < -1 || *value > 100) {
+      if (!first_bad) first_bad = i;
+      ++bad_count;
+      continue;
+    }
+    raster.pixels.push_back(
+        occupancy_value_state(static_cast<int>(*value), thresholds.occupied, thresholds.free));
+  }
+  if (!first_bad) return true;
+  std::string message =
+      "must be an integer from -1 (unknown) to 100 (occupied), got " + describe((*data)[*first_bad]);
+  if (bad_count > 1) message += "; " + std::to_string(bad_count - 1) + " later values are out of range too";
+  errors.add(child(path, *first_bad), message);
+  return false;
+}
+
+std::optional<OccupancyRaster> parse_occupancy(const json& occupancy, const RequestLimits& limits,
+                                               Errors& errors) {
+  const std::string parent = "/map/occupancy";
+  if (!occupancy.is_object()) {
+    errors.add(parent, "must be an object with width, height, resolution, origin and data, got " +
+                           describe(occupancy));
+    return std::nullopt;
+  }
+  reject_unknown_fields(occupancy, parent, "map.occupancy",
+                        {"width", "height", "resolution", "origin", "data", "occupied_thresh", "free_thresh"},
+                        errors);
+  const auto count = checked_pixel_count(occupancy, limits, errors);
+  const auto resolution = required_number(occupancy, parent, "resolution", kMinMetres, kMaxMetres,
+                                          "the side of a pixel in metres", errors);
+  const auto origin = read_origin(occupancy, parent, errors);
+  const auto thresholds = read_thresholds(occupancy, parent, errors);
+  if (!count || !resolution || !origin || !thresholds) return std::nullopt;
+  OccupancyRaster raster{static_cast<int>(occupancy["width"].get<long long>()),
+                         static_cast<int>(occupancy["height"].get<long long>()),
+                         *resolution,
+                         *origin,
+                         {}};
+  if (!read_occupancy_data(occupancy, *count, *thresholds, raster, errors)) return std::nullopt;
+  return raster;
+}
+
+std::optional<bool> read_negate(const json& image, Errors& errors) {
+  const json* value = find_field(image, "negate");
+  if (value == nullptr) return false;
+  if (value->is_boolean()) return value->get<bool>();
+  const auto n = as_integer(*value);
+  if (n && (*n == 0 || *n == 1)) return *n == 1;
+  errors.add("/map/image/negate", "must be 0, 1, true or false, got " + describe(*value));
+  return std::nullopt;
+}
+
+std::optional<ImageMode> read_mode(const json& image, Errors& errors) {
+  const json* value = find_field(image, "mode");
+  if (value == nullptr) return ImageMode::kTrinary;
+  if (value->is_string()) {
+    const auto& text = value->get_ref<const std::string&>();
+    if (text == "trinary") return ImageMode::kTrinary;
+    if (text == "scale") return ImageMode::kScale;
+    if (text == "raw") return ImageMode::kRaw;
+  }
+  errors.add("/map/image/mode", "must be \"trinary\", \"scale\" or \"raw\", got " + describe(*value));
+  return std::nullopt;
+}
+
+std::optional<PgmImage> read_pgm(const json& image, const RequestLimits& limits, Errors& errors) {
+  const std::string path = "/map/image/pgm_base64";
+  const json* value = find_field(image, "pgm_base64");
+  if (value == nullptr) {
+    errors.add(path, "is required: the map's PGM file (P5 or P2), base64-encoded");
+    return std::nullopt;
+  }
+  if (!value->is_string()) {
+    errors.add(path, "must be a string of base64, got " + describe(*value));
+    return std::nullopt;
+  }
+  auto bytes = decode_base64(value->get_ref<const std::string&>());
+  if (const auto* error = std::get_if<DecodeError>(&bytes)) {
+    errors.add(path, error->message);
+    return std::nullopt;
+  }
+  auto pgm = decode_pgm(std::get<std::string>(bytes), limits.max_map_pixels);
+  if (const auto* error = std::get_if<DecodeError>(&pgm)) {
+    errors.add(path, "decodes to an image that " + error->message);
+    return std::nullopt;
+  }
+  return std::move(std::get<PgmImage>(pgm));
+}
+
+std::optional<OccupancyRaster> parse_image(const json& image, const RequestLimits& limits, Errors& errors) {
+  const std::string parent = "/map/image";
+  if (!image.is_object()) {
+    errors.add(parent, "must be an object with pgm_base64, resolution and origin, got " + describe(image));
+    return std::nullopt;
+  }
+  reject_unknown_fields(
+      image, parent, "map.image",
+      {"pgm_base64", "resolution", "origin", "negate", "occupied_thresh", "free_thresh", "mode"}, errors);
+  const auto resolution = required_number(image, parent, "resolution", kMinMetres, kMaxMetres,
+                                          "the side of a pixel in metres", errors);
+  const auto origin = read_origin(image, parent, errors);
+  const auto thresholds = read_thresholds(image, parent, errors);
+  const auto negate = read_negate(image, errors);
+  const auto mode = read_mode(image, errors);
+  const auto pgm = read_pgm(image, limits, errors);
+  if (!resolution || !origin || !thresholds || !negate || !mode || !pgm) return std::nullopt;
+  return raster_from_image(*pgm, *resolution, *origin,
+                           ImageThresholds{*negate, thresholds->occupied, thresholds->free, *mode});
+}
+
+std::optional<bool> read_unknown_is_free(const json& map, Errors& errors) {
+  const json* value = find_field(map, "unknown_is");
+  if (value == nullptr) return false;
+  if (value->is_string()) {
+    const auto& text = value->get_ref<const std::string&>();
+    if (text == "obstacle") return false;
+    if (text == "free") return true;
+  }
+  errors.add("/map/unknown_is", "must be \"obstacle\" or \"free\", got " + describe(*value));
+  return std::nullopt;
+}
+
+// Names end up in exports (ROS frame_id, VDA 5050 mapId) and file names:
+// a short, plain alphabet keeps them safe in every format.
+bool is_frame_id_char(char ch) {
+  return (ch >= 'a' && ch <= 'z') || (ch >= 'A' && ch <= 'Z') || (ch >= '0' && ch <= '9') || ch == '_' ||
+         ch == '-' || ch == '.' || ch == '/' || ch == ':';
+}
+
+std::optional<std::string> read_frame_id(const json& map, Errors& errors) {
+  const json* value = find_field(map, "frame_id");
+  if (value == nullptr) return std::string("map");
+  if (value->is_string()) {
+    const auto& text = value->get_ref<const std::string&>();
+    if (!text.empty() && text.size() <= kMaxFrameIdBytes &&
+        std::all_of(text.begin(), text.end(), is_frame_id_char))
+      return text;
+  }
+  errors.add("/map/frame_id", "must be 1 to " + std::to_string(kMaxFrameIdBytes) +
+                                  " letters, digits or _ - . / :, got " + describe(*value));
+  return std::nullopt;
+}
+
+std::optional<double> read_coverage_cell(const json& map, const OccupancyRaster* raster, Errors& errors) {
+  const json* value = find_field(map, "coverage_cell_m");
+  if (value == nullptr) {
+    if (raster == nullptr) return std::nullopt;
+    return raster->resolution;
+  }
+  return number_in(*value, kMinMetres, kMaxMetres, "/map/coverage_cell_m", errors);
+}
+
+ParsedMap parse_world_map(const json& map, const RequestLimits& limits, Errors& errors) {
+  ParsedMap out;
+  out.world = true;
+  reject_unknown_fields(map, "/map", "map",
+                        {"occupancy", "image", "coverage_cell_m", "unknown_is", "frame_id"}, errors);
+  const auto frame_id = read_frame_id(map, errors);
+  const auto unknown_is_free = read_unknown_is_free(map, errors);
+  std::optional<OccupancyRaster> raster = map.contains("occupancy")
+                                              ? parse_occupancy(map["occupancy"], limits, errors)
+                                              : parse_image(map["image"], limits, errors);
+  const auto cell_m = read_coverage_cell(map, raster ? &*raster : nullptr, errors);
+  if (frame_id) out.frame_id = *frame_id;
+  if (!raster || !cell_m || !unknown_is_free || !frame_id) return out;
+  const CoverageSize size = coverage_size(*raster, *cell_m);
+  if (size.rows * size.cols > static_cast<double>(limits.max_cells)) {
+    errors.add("/map/coverage_cell_m", "makes a coverage grid of " + format_number(size.rows) + "x" +
+                                           format_number(size.cols) + " cells, more than the limit of " +
+                                           std::to_string(limits.max_cells) + "; use larger cells");
+    return out;
+  }
+  CoverageMap coverage = resample(*raster, *cell_m, *unknown_is_free);
+  out.grid = std::move(coverage.grid);
+  out.frame = coverage.frame;
+  out.raster = std::move(raster);
+  out.unknown_is_free = *unknown_is_free;
+  return out;
+}
+
+// The one place that decides which form of map a request uses.
+ParsedMap parse_map(const json& map, const RequestLimits& limits, Errors& errors) {
+  ParsedMap out;
+  if (!map.is_object()) {
+    errors.add("/map", "must be an object with rows, cols and cells, got " + describe(map));
+    return out;
+  }
+  std::vector<std::string> forms;
+  for (const char* form : {"cells", "occupancy", "image"}) {
+    if (map.contains(form)) forms.emplace_back(form);
+  }
+  if (forms.size() > 1) {
+    errors.add("/map", "gives " + join(forms) + "; a map is one of cells, occupancy or image");
+    out.world = true;
+    return out;
+  }
+  if (map.contains("cells")) {
+    out.grid = parse_cells_map(map, limits, errors);
+    return out;
+  }
+  if (!forms.empty()) return parse_world_map(map, limits, errors);
+  errors.add("/map/cells", "is required: one string per row, '.' for a free cell and '#' for an obstacle");
+  return out;
 }
 
 // ---- robots ------------------------------------------------------------
@@ -540,32 +865,192 @@ std::optional<double> read_robot_speed(const json& robot, const std::string& pat
   return std::nullopt;
 }
 
+constexpr double kMaxSpeedMPerS = 100.0;
+constexpr double kMaxTurnTimeS = 86'400.0;
+
+// Speed and turn time in world units; nothing is given on cells maps.
+std::optional<RobotMotion> read_robot_motion(const json& robot, const std::string& path, Errors& errors) {
+  RobotMotion motion;
+  bool ok = true;
+  if (const json* v = find_field(robot, "speed_m_per_s")) {
+    if (v->is_number() && v->get<double>() > 0.0 && v->get<double>() <= kMaxSpeedMPerS) {
+      motion.speed_m_per_s = v->get<double>();
+    } else {
+      errors.add(
+          child(path, "speed_m_per_s"),
+          "must be a number of metres per second, greater than 0 and at most 100, got " + describe(*v));
+      ok = false;
+    }
+  }
+  if (const json* v = find_field(robot, "turn_time_s")) {
+    if (v->is_number() && v->get<double>() >= 0.0 && v->get<double>() <= kMaxTurnTimeS) {
+      motion.turn_time_s = v->get<double>();
+    } else {
+      errors.add(
+          child(path, "turn_time_s"),
+          "must be a number of seconds from 0 to 86400 (the time one turn takes), got " + describe(*v));
+      ok = false;
+    }
+  }
+  if (!ok) return std::nullopt;
+  return motion;
+}
+
+const std::vector<std::string_view> kCellsRobotFields{"id", "start", "speed"};
+const std::vector<std::string_view> kWorldRobotFields{"id",    "start",         "position",
+                                                      "speed", "speed_m_per_s", "turn_time_s"};
+
+// Fields in metres mean nothing on a map of cells; saying so beats calling
+// them unknown.
+void check_robot_fields(const json& robot, const std::string& path, bool world, Errors& errors) {
+  const auto& known = world ? kWorldRobotFields : kCellsRobotFields;
+  for (const auto& [key, value] : robot.items()) {
+    if (std::find(known.begin(), known.end(), key) != known.end()) continue;
+    if (std::find(kWorldRobotFields.begin(), kWorldRobotFields.end(), key) != kWorldRobotFields.end()) {
+      errors.add(child(path, key), "is only for maps in world units (map.occupancy or map.image)");
+    } else {
+      unknown_field(path, key, "a robot", known, errors);
+    }
+  }
+}
+
+std::optional<double> read_coordinate(const json& position, const std::string& parent, const char* axis,
+                                      Errors& errors) {
+  const std::string path = child(parent, axis);
+  const json* value = find_field(position, axis);
+  if (value == nullptr) {
+    errors.add(path, "is required: metres along the map frame's " + std::string(axis) + " axis");
+    return std::nullopt;
+  }
+  if (value->is_number() && std::abs(value->get<double>()) <= kMaxCoordinate) return value->get<double>();
+  errors.add(path, "must be a number of metres within 1e9 of the frame's origin, got " + describe(*value));
+  return std::nullopt;
+}
+
+std::string blocked_reason(CellVerdict verdict) {
+  switch (verdict) {
+    case CellVerdict::kFree: return "it is free";
+    case CellVerdict::kPastEdge: return "it reaches past the map's edge";
+    case CellVerdict::kOccupied: return "a map pixel under it is occupied";
+    case CellVerdict::kUnknown: return "a map pixel under it is unknown, and map.unknown_is is \"obstacle\"";
+  }
+  return "it is blocked";
+}
+
+std::string cell_text(double row, double col) {
+  return "[" + std::to_string(static_cast<long long>(row)) + ", " +
+         std::to_string(static_cast<long long>(col)) + "]";
+}
+
+// A position in metres snapped to its coverage cell, which must be free.
+std::optional<Cell> read_robot_position(const json& robot, const std::string& path, const ParsedMap& map,
+                                        const std::string& label, std::string& shown, Errors& errors) {
+  const std::string position_path = child(path, "position");
+  const json& position = robot.at("position");
+  if (!position.is_object()) {
+    errors.add(position_path, "must be {x, y}, in metres in the map frame, got " + describe(position));
+    return std::nullopt;
+  }
+  reject_unknown_fields(position, position_path, "a position", {"x", "y"}, errors);
+  const auto x = read_coordinate(position, position_path, "x", errors);
+  const auto y = read_coordinate(position, position_path, "y", errors);
+  if (!x || !y || !map.frame) return std::nullopt;
+  shown = "(" + format_number(*x) + ", " + format_number(*y) + ")";
+  const auto cell = cell_at(*map.frame, {*x, *y});
+  if (!cell) {
+    const UnboundedCell outside = unbounded_cell(*map.frame, {*x, *y});
+    errors.add(position_path, label + " at " + shown + " lands on cell " +
+                                  cell_text(outside.row, outside.col) + ", outside the map's " +
+                                  std::to_string(map.frame->rows) + "x" + std::to_string(map.frame->cols) +
+                                  " coverage grid");
+    return std::nullopt;
+  }
+  if (!map.grid->is_free(*cell)) {
+    const CellVerdict verdict = cell_verdict(*map.raster, *map.frame, *cell, map.unknown_is_free);
+    errors.add(position_path, label + " at " + shown + " lands on coverage cell " + to_string(*cell) +
+                                  ", which is blocked: " + blocked_reason(verdict));
+    return std::nullopt;
+  }
+  return cell;
+}
+
 // Each robot on its own; ids and starts shared between robots are checked
 // by parse_robots. Returns the robot only when every field is valid, and
 // the id and start it could read either way.
 struct RobotFields {
   std::optional<std::string> id;
   std::optional<Cell> start;
+  std::string start_key = "start";  ///< the field the start came from
+  std::string position_shown;       ///< "(x, y)" when it came from position
+  bool gives_speed = false;
+  std::optional<RobotMotion> motion;
   std::optional<Robot> robot;
 };
 
-RobotFields parse_robot(const json& item, const std::string& path, const Grid* grid, Errors& errors) {
+std::optional<Cell> read_robot_place(const json& item, const std::string& path, const ParsedMap& map,
+                                     const std::string& label, RobotFields& out, Errors& errors) {
+  const bool has_start = item.contains("start");
+  const bool has_position = map.world && item.contains("position");
+  if (has_start && has_position) {
+    errors.add(path, label + " gives both start and position; give one of them");
+    return std::nullopt;
+  }
+  if (has_position) {
+    out.start_key = "position";
+    return read_robot_position(item, path, map, label, out.position_shown, errors);
+  }
+  if (!has_start && map.world) {
+    errors.add(child(path, "position"),
+               "is required: {x, y} in metres, or start [row, col] of a coverage cell");
+    return std::nullopt;
+  }
+  return read_robot_start(item, path, map.grid ? &*map.grid : nullptr, label, errors);
+}
+
+RobotFields parse_robot(const json& item, const std::string& path, const ParsedMap& map, Errors& errors) {
   RobotFields out;
   if (!item.is_object()) {
     errors.add(path, "must be an object with id and start, got " + describe(item));
     return out;
   }
-  reject_unknown_fields(item, path, "a robot", {"id", "start", "speed"}, errors);
+  check_robot_fields(item, path, map.world, errors);
   out.id = read_robot_id(item, path, errors);
-  out.start = read_robot_start(item, path, grid, robot_label(out.id, path), errors);
+  out.start = read_robot_place(item, path, map, robot_label(out.id, path), out, errors);
   const auto speed = read_robot_speed(item, path, errors);
-  if (out.id && out.start && speed) out.robot = Robot{*out.id, *out.start, *speed};
+  out.gives_speed = item.contains("speed");
+  out.motion = map.world ? read_robot_motion(item, path, errors) : RobotMotion{};
+  if (out.id && out.start && speed && out.motion) out.robot = Robot{*out.id, *out.start, *speed};
   return out;
 }
 
+std::string duplicate_start_message(const RobotFields& fields, const std::string& label,
+                                    const std::string& owner_label, std::size_t owner) {
+  const std::string where = ", where " + owner_label + " (" + child("/robots", owner) + ") starts too";
+  if (fields.start_key == "position") {
+    return label + " at " + fields.position_shown + " snaps to cell " + to_string(*fields.start) + where +
+           "; starts must be distinct";
+  }
+  return label + " starts at " + to_string(*fields.start) + where + "; starts must be distinct";
+}
+
+// The core plans with relative speeds; a fleet that gives every robot a
+// speed in metres per second (and no speed in cells) has given exactly that.
+void apply_world_speeds(const std::vector<RobotFields>& fields, std::vector<Robot>& robots) {
+  const bool all_in_metres = std::all_of(fields.begin(), fields.end(), [](const RobotFields& f) {
+    return !f.gives_speed && f.motion && f.motion->speed_m_per_s;
+  });
+  if (!all_in_metres) return;
+  for (std::size_t i = 0; i < robots.size(); ++i) robots[i].speed = *fields[i].motion->speed_m_per_s;
+}
+
+struct ParsedRobots {
+  std::vector<Robot> robots;
+  std::vector<RobotMotion> motion;
+};
+
 // The robots in request order; empty when any of them is invalid.
-std::vector<Robot> parse_robots(const json& list, const Grid* grid, const RequestLimits& limits,
-                                Errors& errors) {
+ParsedRobots parse_robots(const json& list, const ParsedMap& map, const RequestLimits& limits,
+                          Errors& errors) {
   if (!list.is_array()) {
     errors.add("/robots", "must be an array of robots, got " + describe(list));
     return {};
@@ -582,10 +1067,11 @@ std::vector<Robot> parse_robots(const json& list, const Grid* grid, const Reques
   const std::size_t errors_before = errors.count();
   std::map<std::string, std::size_t> id_owner;
   std::map<Cell, std::pair<std::size_t, std::string>> start_owner;
-  std::vector<Robot> robots;
+  std::vector<RobotFields> all;
+  ParsedRobots out;
   for (std::size_t i = 0; i < list.size(); ++i) {
     const std::string path = child("/robots", i);
-    RobotFields fields = parse_robot(list[i], path, grid, errors);
+    RobotFields fields = parse_robot(list[i], path, map, errors);
     const std::string label = robot_label(fields.id, path);
     if (fields.id && !id_owner.emplace(*fields.id, i).second) {
       errors.add(child(path, "id"), "id " + display_id(*fields.id) + " is already used by " +
@@ -594,24 +1080,27 @@ std::vector<Robot> parse_robots(const json& list, const Grid* grid, const Reques
     if (fields.start) {
       const auto [it, fresh] = start_owner.emplace(*fields.start, std::make_pair(i, label));
       if (!fresh) {
-        errors.add(child(path, "start"), label + " starts at " + to_string(*fields.start) + ", where " +
-                                             it->second.second + " (" + child("/robots", it->second.first) +
-                                             ") starts too; starts must be distinct");
+        errors.add(child(path, fields.start_key),
+                   duplicate_start_message(fields, label, it->second.second, it->second.first));
       }
     }
-    if (fields.robot) robots.push_back(std::move(*fields.robot));
+    if (fields.robot) out.robots.push_back(std::move(*fields.robot));
+    all.push_back(std::move(fields));
   }
+  const Grid* grid = map.grid ? &*map.grid : nullptr;
   if (grid != nullptr && static_cast<long long>(list.size()) > grid->free_count()) {
     errors.add("/robots", "lists " + std::to_string(list.size()) + " robots, but the map has only " +
                               std::to_string(grid->free_count()) + " free cells");
   }
   if (errors.count() != errors_before) return {};
-  return robots;
+  apply_world_speeds(all, out.robots);
+  for (const auto& fields : all) out.motion.push_back(*fields.motion);
+  return out;
 }
 
 // ---- the whole request ---------------------------------------------------
 
-void check_reachability(const Problem& problem, Errors& errors) {
+void check_reachability(const Problem& problem, bool world, Errors& errors) {
   const std::vector<int> unreachable = problem.unreachable_cells();
   if (unreachable.empty()) return;
   std::vector<std::string> examples;
@@ -619,10 +1108,13 @@ void check_reachability(const Problem& problem, Errors& errors) {
     examples.push_back(to_string(problem.grid().cell(unreachable[i])));
   }
   const bool one = unreachable.size() == 1;
+  // A map in metres cannot be edited cell by cell in the request.
+  const std::string remedy =
+      world ? (one ? "; give it a robot" : "; give them a robot")
+            : (one ? "; give it a robot, block it with '#'" : "; give them a robot, block them with '#'");
   errors.add("/map", std::to_string(unreachable.size()) + (one ? " free cell cannot" : " free cells cannot") +
                          " be reached from any robot start" + (one ? ": " : ", e.g. ") + join(examples) +
-                         (one ? "; give it a robot, block it" : "; give them a robot, block them") +
-                         " with '#', or set options.unreachable to \"ignore\"");
+                         remedy + ", or set options.unreachable to \"ignore\"");
 }
 
 ProblemDetails invalid_request(Errors& errors) {
@@ -646,15 +1138,15 @@ ParseResult parse_plan_request(const json& body, const RequestLimits& limits) {
   }
   reject_unknown_fields(body, "", "a plan request", {"map", "robots", "options"}, errors);
 
-  std::optional<Grid> grid;
+  ParsedMap map;
   if (const auto it = body.find("map"); it != body.end()) {
-    grid = parse_map(*it, limits, errors);
+    map = parse_map(*it, limits, errors);
   } else {
     errors.add("/map", "is required: the grid to cover, as rows, cols and cells");
   }
-  std::vector<Robot> robots;
+  ParsedRobots robots;
   if (const auto it = body.find("robots"); it != body.end()) {
-    robots = parse_robots(*it, grid ? &*grid : nullptr, limits, errors);
+    robots = parse_robots(*it, map, limits, errors);
   } else {
     errors.add("/robots", "is required: the robots, each with an id and a start [row, col]");
   }
@@ -662,15 +1154,15 @@ ParseResult parse_plan_request(const json& body, const RequestLimits& limits) {
   const ParsedOptions options =
       parse_options(options_it == body.end() ? nullptr : &*options_it, limits, errors);
 
-  if (!grid || robots.empty()) return invalid_request(errors);
-  Problem problem(std::move(*grid), std::move(robots));
+  if (!map.grid || robots.robots.empty()) return invalid_request(errors);
+  Problem problem(std::move(*map.grid), std::move(robots.robots));
   if (options.unreachable_valid && options.plan.unreachable == UnreachablePolicy::kReject) {
-    check_reachability(problem, errors);
+    check_reachability(problem, map.world, errors);
   }
   if (!errors.empty()) return invalid_request(errors);
-  std::vector<RobotMotion> motion(static_cast<std::size_t>(problem.robot_count()));
-  return PlanRequest{std::move(problem), options.plan, options.timeout_ms,
-                     std::nullopt,       "map",        std::move(motion)};
+  return PlanRequest{std::move(problem),      options.plan,
+                     options.timeout_ms,      map.frame,
+                     std::move(map.frame_id), std::move(robots.motion)};
 }
 
 namespace {

@@ -18,6 +18,9 @@ namespace gridsweep::api {
 /// Limits are the caller's (the server's flags), never constants here.
 struct RequestLimits {
   int max_cells = 4'194'304;  ///< rows * cols of the largest map accepted
+  /// width * height of the largest occupancy or image map accepted, checked
+  /// before its pixels are stored; the coverage grid must fit max_cells too.
+  int max_map_pixels = 67'108'864;
   int max_robots = 1024;
   int default_timeout_ms = 30'000;
   int max_timeout_ms = 300'000;
