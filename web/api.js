@@ -20,20 +20,55 @@ async function read_body(response) {
   }
 }
 
-async function call(url, init = {}) {
-  let response;
+async function fetch_or_throw(url, init) {
   try {
-    response = await fetch(url, { ...init, headers: { Accept: 'application/json', ...(init.headers || {}) } });
+    return await fetch(url, init);
   } catch (error) {
     throw new ApiError(`Could not reach the server (${error.message}).`, 0, null);
   }
+}
+
+function problem_error(response, body) {
+  const problem = body && typeof body === 'object' ? body : null;
+  const sentence = problem?.detail || problem?.title || `The server answered ${response.status} ${response.statusText}.`;
+  return new ApiError(sentence, response.status, problem);
+}
+
+async function call(url, init = {}) {
+  const response = await fetch_or_throw(url, { ...init, headers: { Accept: 'application/json', ...(init.headers || {}) } });
   const body = await read_body(response);
-  if (!response.ok) {
-    const problem = body && typeof body === 'object' ? body : null;
-    const sentence = problem?.detail || problem?.title || `The server answered ${response.status} ${response.statusText}.`;
-    throw new ApiError(sentence, response.status, problem);
-  }
+  if (!response.ok) throw problem_error(response, body);
   return { body, status: response.status, location: response.headers.get('Location') };
+}
+
+// The file name of a Content-Disposition header: filename* (RFC 6266,
+// percent-encoded UTF-8) wins over a plain filename.
+export function disposition_filename(header) {
+  if (!header) return null;
+  const extended = /filename\*\s*=\s*(?:UTF-8|utf-8)''([^;]+)/.exec(header);
+  if (extended) {
+    try {
+      return decodeURIComponent(extended[1].trim());
+    } catch {
+      // fall through to the plain name
+    }
+  }
+  const plain = /filename\s*=\s*(?:"((?:[^"\\]|\\.)*)"|([^;\s]+))/.exec(header);
+  if (!plain) return null;
+  return plain[1] !== undefined ? plain[1].replace(/\\(.)/g, '$1') : plain[2];
+}
+
+// One of the fleet formats of a stored plan, as the bytes the server sent.
+export async function get_export(id, format, max_nodes) {
+  const query = new URLSearchParams({ format });
+  if (max_nodes !== undefined && max_nodes !== '') query.set('max_nodes', String(max_nodes));
+  const response = await fetch_or_throw(`v1/plans/${encodeURIComponent(id)}/export?${query}`);
+  if (!response.ok) throw problem_error(response, await read_body(response));
+  return {
+    blob: await response.blob(),
+    filename: disposition_filename(response.headers.get('Content-Disposition')),
+    type: response.headers.get('Content-Type'),
+  };
 }
 
 export async function post_plan(request) {

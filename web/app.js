@@ -2,15 +2,19 @@
 // playback together. State lives in one object; every change goes through a
 // small function that updates the model and then the views that show it.
 
-import { ApiError, post_plan, get_plan, list_plans, get_openapi } from './api.js';
+import { ApiError, post_plan, get_plan, list_plans, get_openapi, get_export } from './api.js';
 import { PlanRequestModel, RequestError } from './model.js';
+import { MapFileError, bytes_to_base64, cell_centre, coverage_grid, pixel_grid, read_map_yaml, decode_pgm } from './world.js';
 import { PlanRenderer } from './render.js';
 import { clear_field_errors, show_field_errors } from './errors.js';
 import { area_rgb, css_rgb } from './colors.js';
 
 const kRecentLimit = 10;
+// The file a format is saved as when the server names none.
+const kExportExtensions = { vda5050: 'json', nav_path: 'json', geojson: 'geojson', csv: 'csv' };
 const kPollMs = 700;
 const kPlaybackSeconds = 12;
+const kDefaultCoverageCellM = 0.5;
 
 const el = (id) => document.getElementById(id);
 
@@ -94,7 +98,15 @@ function show_plan() {
   render_robot_table();
   sync_playback();
   el('save-plan-button').disabled = !state.plan;
+  sync_exports();
   describe_canvas();
+}
+
+// Exports render a stored plan, so they need the plan's id.
+function sync_exports() {
+  const id = state.plan?.id;
+  document.querySelectorAll('.export-button').forEach((button) => (button.disabled = !id));
+  el('export-hint').textContent = id ? `Downloads plan ${id} in the format named.` : 'Plan the map to export its paths.';
 }
 
 // Any edit makes the drawn plan a plan of another map: drop it.
@@ -117,6 +129,35 @@ function sync_form() {
   el('k1-input').value = model.options.k1 ?? '';
   el('k2-input').value = model.options.k2 ?? '';
   el('supplemental-input').value = model.options.supplemental_paths ?? '';
+  sync_world_form();
+}
+
+// The fleet's value, or the robots' own when they all share one.
+function fleet_value(world, key) {
+  if (world.motion[key] !== undefined) return world.motion[key];
+  const values = new Set(state.model.robots.map((robot) => robot[key] ?? ''));
+  return values.size === 1 ? [...values][0] : '';
+}
+
+// A map in metres is edited in the robot's own map tools: here its
+// obstacles and size stay as they came, and robots are placed on it.
+function sync_world_form() {
+  const { world } = state.model;
+  el('world-fields').hidden = !world;
+  for (const id of ['resize-button', 'clear-button', 'rows-input', 'cols-input']) el(id).disabled = Boolean(world);
+  const obstacle_tool = document.querySelector('input[name="tool"][value="obstacle"]');
+  obstacle_tool.disabled = Boolean(world);
+  if (world && obstacle_tool.checked) document.querySelector('input[name="tool"][value="robot"]').checked = true;
+  if (!world) return;
+  const source = world.map.image ?? world.map.occupancy ?? {};
+  el('cell-m-input').value = world.map.coverage_cell_m ?? source.resolution ?? '';
+  el('unknown-select').value = world.map.unknown_is ?? 'obstacle';
+  el('speed-input').value = fleet_value(world, 'speed_m_per_s');
+  el('turn-time-input').value = fleet_value(world, 'turn_time_s');
+  const grid = world.on_coverage_grid
+    ? `coverage grid of ${state.model.rows}×${state.model.cols} cells of ${world.frame.cell_m} m`
+    : `map pixels (${state.model.rows}×${state.model.cols} of ${world.frame.cell_m} m); planning brings the coverage grid`;
+  el('world-source').textContent = `${world.name ?? 'Map in metres'}: showing the ${grid}.`;
 }
 
 function describe_canvas() {
@@ -169,16 +210,32 @@ function render_robot_list() {
     const start = document.createElement('div');
     start.className = 'start-fields';
     start.dataset.errorFor = `/robots/${index}/start`;
-    start.append(
-      labelled_input('row', robot.start[0], `/robots/${index}/start/0`, (input) => {
-        robot.start = [parse_int_or_raw(input), robot.start[1]];
+    if (model.world) {
+      start.dataset.errorFor = `/robots/${index}/position`;
+      const metres = (axis) => (input) => {
+        const value = Number(input.value);
+        if (input.value.trim() === '' || !Number.isFinite(value)) return;
+        const { x, y } = { ...robot.position, [axis]: value };
+        model.set_position(index, x, y);
         after_edit();
-      }),
-      labelled_input('col', robot.start[1], `/robots/${index}/start/1`, (input) => {
-        robot.start = [robot.start[0], parse_int_or_raw(input)];
-        after_edit();
-      }),
-    );
+      };
+      start.append(
+        labelled_input('x m', robot.position.x, `/robots/${index}/position/x`, metres('x'), 'number'),
+        labelled_input('y m', robot.position.y, `/robots/${index}/position/y`, metres('y'), 'number'),
+      );
+      start.querySelectorAll('input').forEach((input) => (input.step = 'any'));
+    } else {
+      start.append(
+        labelled_input('row', robot.start[0], `/robots/${index}/start/0`, (input) => {
+          robot.start = [parse_int_or_raw(input), robot.start[1]];
+          after_edit();
+        }),
+        labelled_input('col', robot.start[1], `/robots/${index}/start/1`, (input) => {
+          robot.start = [robot.start[0], parse_int_or_raw(input)];
+          after_edit();
+        }),
+      );
+    }
     entry.append(start);
     const remove = document.createElement('button');
     remove.type = 'button';
@@ -206,6 +263,9 @@ const kMetricRows = [
   ['robots', 'Robots', 0],
   ['total_length', 'Total length', 0],
   ['total_ms', 'Planning ms', 2],
+  ['makespan_m', 'Makespan (m)', 2],
+  ['lower_bound_m', 'Lower bound (m)', 2],
+  ['area_m2', 'Area (m²)', 2],
 ];
 
 function metric_row(key, label, text) {
@@ -252,6 +312,11 @@ function render_metrics() {
     const text = [algorithm.partitioner, algorithm.path_planner].filter(Boolean).join(' + ');
     body.appendChild(metric_row('algorithm', 'Algorithm', text));
   }
+  const frame = response.map_frame;
+  if (frame) {
+    const origin = (frame.origin ?? []).map((value) => format_number(value, 2)).join(', ');
+    body.appendChild(metric_row('map_frame', 'Coverage grid', `${frame.rows}×${frame.cols} cells of ${frame.coverage_cell_m} m, frame "${frame.frame_id}", origin [${origin}]`));
+  }
   if (state.plan.id) body.appendChild(metric_row('id', 'Plan id', state.plan.id));
 }
 
@@ -260,12 +325,37 @@ function robot_state_text(robot, is_last) {
   return is_last ? 'finishes last' : 'done';
 }
 
+// Metres and seconds columns, for plans of maps in metres.
+const kRobotFigures = [
+  ['path_length_m', 'Length m'],
+  ['estimated_duration_s', 'Time s'],
+];
+
+function robot_table_extras(response) {
+  return kRobotFigures.filter(([key]) => response.robots.some((robot) => typeof robot[key] === 'number'));
+}
+
+function render_robot_table_head(response) {
+  const head = el('robot-table').tHead.rows[0];
+  head.querySelectorAll('[data-figure]').forEach((cell) => cell.remove());
+  const state_head = head.cells[head.cells.length - 1];
+  for (const [key, label] of response ? robot_table_extras(response) : []) {
+    const cell = document.createElement('th');
+    cell.scope = 'col';
+    cell.dataset.figure = key;
+    cell.textContent = label;
+    head.insertBefore(cell, state_head);
+  }
+}
+
 function render_robot_table() {
   const body = el('robot-table').tBodies[0];
   body.replaceChildren();
   const response = state.plan?.response;
+  render_robot_table_head(response);
   if (!response) return;
   const longest = Math.max(...response.robots.map((robot) => robot.path.length));
+  const extra = robot_table_extras(response);
   response.robots.forEach((robot, index) => {
     const row = document.createElement('tr');
     row.dataset.robot = index;
@@ -282,7 +372,13 @@ function render_robot_table() {
     const is_last = robot.path.length === longest;
     if (is_last) row.classList.add('last');
     status.textContent = robot_state_text(robot, is_last);
-    row.append(name, ...cells, status);
+    const figures = extra.map(([key]) => {
+      const cell = document.createElement('td');
+      cell.dataset.figure = key;
+      cell.textContent = format_number(robot[key], 2);
+      return cell;
+    });
+    row.append(name, ...cells, ...figures, status);
     body.appendChild(row);
   });
 }
@@ -367,11 +463,17 @@ async function plan() {
       set_status('The map changed while planning: plan again.');
       return;
     }
+    adopt_coverage_grid(state.model, body);
     state.plan = { id: body.id ?? null, response: body };
+    if (state.model.world) {
+      sync_world_form();
+      render_robot_list();
+    }
     show_plan();
     if (body.id) history.replaceState(null, '', `?plan=${encodeURIComponent(body.id)}`);
     const metrics = body.metrics ?? {};
-    set_status(`Planned: longest path ${metrics.llp} cells, llp/LB ${format_number(metrics.llp_ratio, 3)}.`);
+    const metres = typeof metrics.makespan_m === 'number' ? ` (${format_number(metrics.makespan_m, 2)} m)` : '';
+    set_status(`Planned: longest path ${metrics.llp} cells${metres}, llp/LB ${format_number(metrics.llp_ratio, 3)}.`);
     refresh_recent();
   } catch (error) {
     if (!(error instanceof ApiError)) throw error;
@@ -380,6 +482,13 @@ async function plan() {
     button.disabled = false;
     button.removeAttribute('aria-busy');
   }
+}
+
+// A plan of a map in metres is drawn on its coverage grid, which only the
+// server's answer gives; robots are placed on that grid from then on.
+function adopt_coverage_grid(model, response) {
+  if (!model.world || !Array.isArray(response?.assignment)) return;
+  model.use_grid(coverage_grid(response, model.world.map), true, response.robots.map((robot) => robot.start));
 }
 
 // A map that is not one of the examples (a stored plan, a loaded file) gets
@@ -408,6 +517,7 @@ async function open_stored_plan(id) {
       const model = PlanRequestModel.from_request(record.request);
       mark_other_in_select(`Stored plan ${id}`);
       if (record.status === 'done' && record.result) {
+        adopt_coverage_grid(model, record.result);
         set_model(model, { id: record.id ?? id, response: record.result });
         set_status(`Stored plan ${id}, submitted ${record.submitted_at ?? ''}.`);
         return true;
@@ -424,7 +534,7 @@ async function open_stored_plan(id) {
       if (token !== state.open_token) return true;
     }
   } catch (error) {
-    if (error instanceof ApiError || error instanceof RequestError) {
+    if (error instanceof ApiError || error instanceof RequestError || error instanceof MapFileError) {
       show_error(error, `Plan ${id} could not be opened`);
       return false;
     }
@@ -527,7 +637,10 @@ async function load_examples() {
 }
 
 function download(filename, value) {
-  const blob = new Blob([JSON.stringify(value, null, 1) + '\n'], { type: 'application/json' });
+  save_blob(filename, new Blob([JSON.stringify(value, null, 1) + '\n'], { type: 'application/json' }));
+}
+
+function save_blob(filename, blob) {
   const link = document.createElement('a');
   link.href = URL.createObjectURL(blob);
   link.download = filename;
@@ -552,12 +665,105 @@ async function load_file(file) {
   }
 }
 
+// The footprint is the robot's, not the map's: a cell size chosen for the
+// last map stays for the next one.
+function coverage_cell_for(resolution) {
+  const typed = Number(el('cell-m-input').value);
+  if (state.model?.world && typed > 0) return typed;
+  return Math.max(kDefaultCoverageCellM, resolution);
+}
+
+// map_server's pair: the YAML, and the PGM its `image` names. The PGM goes
+// into the request byte for byte; the page decodes it only to draw it.
+async function read_map_pair(files) {
+  const yamls = files.filter((file) => /\.ya?ml$/i.test(file.name));
+  const images = files.filter((file) => !/\.ya?ml$/i.test(file.name));
+  if (yamls.length !== 1) throw new MapFileError(`Choose one YAML file with the PGM (got ${yamls.length} YAML files).`);
+  const yaml = read_map_yaml(await yamls[0].text());
+  const wanted = yaml.image_file.split(/[\\/]/).pop();
+  if (!/\.pgm$/i.test(wanted)) throw new MapFileError(`${yamls[0].name} names the image "${yaml.image_file}"; the page reads PGM images only, so convert it to PGM (P5 or P2) and name it in the YAML.`);
+  const image = images.find((file) => file.name === wanted) ?? (images.length === 1 ? images[0] : null);
+  if (!image) throw new MapFileError(`${yamls[0].name} names the image "${wanted}": choose it together with the YAML.`);
+  const bytes = new Uint8Array(await image.arrayBuffer());
+  const pgm = decode_pgm(bytes);
+  const renamed = image.name === wanted ? '' : ` (the YAML names ${wanted})`;
+  const request_map = {
+    image: { pgm_base64: bytes_to_base64(bytes), ...yaml.image },
+    coverage_cell_m: coverage_cell_for(yaml.image.resolution),
+  };
+  return { request_map, pgm, name: `${yamls[0].name} + ${image.name}${renamed}`, ignored: yaml.ignored };
+}
+
+async function load_map_files(files) {
+  hide_errors();
+  try {
+    const { request_map, pgm, name, ignored } = await read_map_pair(files);
+    // Real maps have specks of free space no robot reaches; a plan leaves
+    // them out instead of refusing the map.
+    const options = { ...state.model.options, unreachable: 'ignore' };
+    const model = PlanRequestModel.from_request({ map: request_map, robots: [], options });
+    model.world.name = name;
+    state.edits += 1;
+    set_model(model, null);
+    history.replaceState(null, '', location.pathname);
+    mark_other_in_select(`Map ${name}`);
+    const skipped = ignored.length ? ` (not read: ${ignored.join(', ')})` : '';
+    set_status(`Loaded ${name}: ${pgm.width}×${pgm.height} pixels of ${request_map.image.resolution} m${skipped}. Place robots on it, then plan.`);
+  } catch (error) {
+    if (!(error instanceof MapFileError || error instanceof RequestError)) throw error;
+    show_error(new Error(`The map could not be loaded: ${error.message}`), 'The map was not loaded');
+  }
+}
+
+// A setting of the coverage grid changed: the grid on show is the map's
+// pixels again until the next plan brings the new coverage grid.
+function after_world_edit(change) {
+  const { model } = state;
+  change(model.world.map);
+  try {
+    model.use_grid(pixel_grid(model.world.map), false);
+  } catch (error) {
+    if (!(error instanceof MapFileError)) throw error;
+    show_error(error);
+    return;
+  }
+  sync_world_form();
+  after_edit({ robots_changed: true });
+}
+
+// Speed and turn time apply to every robot (a request loaded with values
+// per robot keeps them until these are set).
+function set_robot_motion(key, input) {
+  const value = Number(input.value);
+  state.model.set_motion(key, input.value.trim() === '' ? undefined : Number.isFinite(value) ? value : input.value);
+  after_edit();
+}
+
+async function export_plan(format) {
+  const id = state.plan?.id;
+  if (!id) return;
+  hide_errors();
+  set_status(`Exporting plan ${id} as ${format}…`);
+  try {
+    const { blob, filename } = await get_export(id, format, el('max-nodes-input').value.trim());
+    save_blob(filename ?? `gridsweep-plan-${id}.${kExportExtensions[format] ?? 'txt'}`, blob);
+    set_status(`Plan ${id} exported as ${format} (${blob.size} bytes).`);
+  } catch (error) {
+    if (!(error instanceof ApiError)) throw error;
+    show_error(error, `The ${format} export failed`);
+  }
+}
+
 // ---------------------------------------------------------------- map editing
 
 function describe_cell(cell) {
   const [r, c] = cell;
   const { model } = state;
   const parts = [`Row ${r}, col ${c}`];
+  if (model.world) {
+    const [x, y] = cell_centre(model.world.frame, cell);
+    parts.push(`x ${x.toFixed(2)} m, y ${y.toFixed(2)} m`);
+  }
   if (model.is_obstacle(r, c)) parts.push('obstacle');
   else {
     const owner = state.plan?.response?.assignment?.[r]?.[c];
@@ -604,6 +810,7 @@ function apply_tool_at(cell, first) {
   const [r, c] = cell;
   const tool = current_tool();
   if (tool === 'obstacle') {
+    if (model.world) return;
     if (first) state.drag = { kind: 'paint', value: !model.is_obstacle(r, c), last: cell };
     const path = cells_between(state.drag?.last ?? cell, cell);
     let changed = false;
@@ -756,6 +963,24 @@ function wire_controls() {
     const [file] = event.target.files;
     if (file) load_file(file);
     event.target.value = '';
+  });
+  el('load-map-files').addEventListener('change', (event) => {
+    const files = [...event.target.files];
+    if (files.length) load_map_files(files);
+    event.target.value = '';
+  });
+  el('cell-m-input').addEventListener('change', (event) => {
+    const value = Number(event.target.value);
+    after_world_edit((map) => {
+      if (event.target.value.trim() === '') delete map.coverage_cell_m;
+      else map.coverage_cell_m = Number.isFinite(value) ? value : event.target.value;
+    });
+  });
+  el('unknown-select').addEventListener('change', (event) => after_world_edit((map) => (map.unknown_is = event.target.value)));
+  el('speed-input').addEventListener('change', (event) => set_robot_motion('speed_m_per_s', event.target));
+  el('turn-time-input').addEventListener('change', (event) => set_robot_motion('turn_time_s', event.target));
+  document.querySelectorAll('.export-button').forEach((button) => {
+    button.addEventListener('click', () => export_plan(button.dataset.format));
   });
   el('save-button').addEventListener('click', () => download('gridsweep-request.json', state.model.to_request()));
   el('save-plan-button').addEventListener('click', () => {

@@ -1,5 +1,13 @@
 // The editable request: a grid of free/obstacle cells, the robots and the
 // options, convertible to and from the request body of POST /v1/plans.
+//
+// A map in metres (map.image, map.occupancy) is sent as it came; the grid
+// the editor shows is then only where robots are placed: the map's own
+// pixels until a plan brings its coverage grid. Robots keep a `position` in
+// metres, the part of them the request carries, and `start` is the cell of
+// the grid on show that holds it.
+
+import { MapFileError, cell_at, cell_centre, pixel_grid, round_m } from './world.js';
 
 export const kDefaultOptions = Object.freeze({
   partitioner: 'rpep',
@@ -17,6 +25,7 @@ export class PlanRequestModel {
     this.obstacles = new Uint8Array(rows * cols);
     this.robots = [];
     this.options = { ...kDefaultOptions };
+    this.world = null; // {map, frame, on_coverage_grid} for a map in metres
   }
 
   static from_request(request) {
@@ -24,8 +33,9 @@ export class PlanRequestModel {
       throw new RequestError('The file does not hold a JSON object.');
     }
     const map = request.map;
+    if (map && (map.image || map.occupancy) && !map.cells) return PlanRequestModel.from_world_request(request);
     if (!map || !Array.isArray(map.cells)) {
-      throw new RequestError('The editor reads maps given as "cells" strings; this request has none.');
+      throw new RequestError('The editor reads maps given as "cells" strings, "image" or "occupancy"; this request has none.');
     }
     const rows = map.cells.length;
     const cols = rows > 0 ? map.cells[0].length : 0;
@@ -48,7 +58,78 @@ export class PlanRequestModel {
     return model;
   }
 
+  static from_world_request(request) {
+    let grid;
+    try {
+      grid = pixel_grid(request.map);
+    } catch (error) {
+      if (error instanceof MapFileError) throw new RequestError(error.message);
+      throw error;
+    }
+    const model = new PlanRequestModel(grid.rows, grid.cols);
+    model.obstacles = grid.obstacles;
+    // motion: speed_m_per_s and turn_time_s set for the whole fleet.
+    model.world = { map: { ...request.map }, frame: grid.frame, on_coverage_grid: false, motion: {} };
+    model.robots = (request.robots || []).map((robot, i) => {
+      const position = robot.position;
+      if (!position || typeof position.x !== 'number' || typeof position.y !== 'number') {
+        throw new RequestError(`Robot ${i} has no "position" {x, y}: on a map in metres the editor places robots in metres.`);
+      }
+      const start = cell_at(grid.frame, [position.x, position.y]);
+      if (!start) throw new RequestError(`Robot ${i}'s position (${position.x}, ${position.y}) lies outside the map.`);
+      const { start: _cell, ...rest } = robot;
+      return { ...rest, id: robot.id ?? `r${i + 1}`, position: { x: position.x, y: position.y }, start };
+    });
+    model.options = { ...kDefaultOptions, ...(request.options || {}) };
+    return model;
+  }
+
+  // Shows the robots on another grid of the same map (the coverage grid of
+  // a plan, or the map's pixels again); their positions in metres stay.
+  use_grid({ rows, cols, obstacles, frame }, on_coverage_grid, starts = null) {
+    this.rows = rows;
+    this.cols = cols;
+    this.obstacles = obstacles;
+    this.world.frame = frame;
+    this.world.on_coverage_grid = on_coverage_grid;
+    this.robots.forEach((robot, i) => {
+      const cell = starts?.[i] ?? cell_at(frame, [robot.position.x, robot.position.y]);
+      if (cell) robot.start = [cell[0], cell[1]];
+    });
+  }
+
+  // Where a robot stands in metres: the centre of a cell, or a position
+  // typed in (the server snaps it to its coverage cell).
+  set_position(index, x, y) {
+    const robot = this.robots[index];
+    robot.position = { x, y };
+    const cell = cell_at(this.world.frame, [x, y]);
+    if (cell) robot.start = cell;
+  }
+
+  // Fleet-wide speed or turn time (undefined: none), in place of the
+  // robots' own values.
+  set_motion(key, value) {
+    if (value === undefined) delete this.world.motion[key];
+    else this.world.motion[key] = value;
+    for (const robot of this.robots) delete robot[key];
+  }
+
+  place_(robot, r, c) {
+    robot.start = [r, c];
+    if (!this.world) return;
+    const [x, y] = cell_centre(this.world.frame, [r, c]);
+    robot.position = { x: round_m(x), y: round_m(y) };
+  }
+
   to_request() {
+    if (this.world) {
+      return {
+        map: { ...this.world.map },
+        robots: this.robots.map(({ start: _cell, ...robot }) => ({ ...robot, ...this.world.motion, position: { ...robot.position } })),
+        options: { ...this.options },
+      };
+    }
     const cells = [];
     for (let r = 0; r < this.rows; ++r) {
       let line = '';
@@ -96,7 +177,9 @@ export class PlanRequestModel {
 
   add_robot(r, c) {
     if (!this.inside(r, c) || this.robot_at(r, c) >= 0) return -1;
-    this.robots.push({ id: this.next_robot_id(), start: [r, c] });
+    const robot = { id: this.next_robot_id() };
+    this.place_(robot, r, c);
+    this.robots.push(robot);
     return this.robots.length - 1;
   }
 
@@ -104,7 +187,7 @@ export class PlanRequestModel {
     if (!this.inside(r, c)) return false;
     const other = this.robot_at(r, c);
     if (other >= 0 && other !== index) return false;
-    this.robots[index].start = [r, c];
+    this.place_(this.robots[index], r, c);
     return true;
   }
 
