@@ -5,6 +5,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "api/export/rounding.hpp"
+#include "core/world/waypoints.hpp"
+
 namespace gridsweep::api {
 
 namespace {
@@ -24,19 +27,62 @@ json path_json(const CoveragePath& path) {
   return cells;
 }
 
-json robots_json(const Problem& problem, const Plan& plan) {
+json waypoints_json(const MapFrame& frame, const CoveragePath& path) {
+  json points = json::array();
+  for (const Cell& cell : turning_points(path.cells)) {
+    const Point2D centre = cell_centre(frame, cell);
+    points.push_back(json::array({round_metres(centre.x), round_metres(centre.y)}));
+  }
+  return points;
+}
+
+// Distance between the centres of the first and last cell along the path.
+double path_length_m(const MapFrame& frame, int length) { return std::max(length - 1, 0) * frame.cell_m; }
+
+void add_world_figures(const PlanRequest& request, const Plan& plan, std::size_t r, json& robot) {
+  const MapFrame& frame = *request.frame;
+  const RobotFigures& figures = plan.robots.at(r);
+  const double length_m = path_length_m(frame, figures.length);
+  robot["waypoints"] = waypoints_json(frame, plan.paths.at(r));
+  robot["path_length_m"] = round_metres(length_m);
+  if (r < request.motion.size() && request.motion[r].speed_m_per_s) {
+    const RobotMotion& motion = request.motion[r];
+    robot["estimated_duration_s"] =
+        round_seconds(length_m / *motion.speed_m_per_s + figures.turns * motion.turn_time_s);
+  }
+}
+
+json robots_json(const PlanRequest& request, const Plan& plan) {
+  const Problem& problem = request.problem;
   json robots = json::array();
   for (std::size_t r = 0; r < problem.robots().size(); ++r) {
     const Robot& robot = problem.robots()[r];
     const RobotFigures& figures = plan.robots.at(r);
-    robots.push_back({{"id", robot.id},
-                      {"start", cell_json(robot.start)},
-                      {"area_cells", figures.area_cells},
-                      {"path", path_json(plan.paths.at(r))},
-                      {"length", figures.length},
-                      {"turns", figures.turns}});
+    json entry = {{"id", robot.id},
+                  {"start", cell_json(robot.start)},
+                  {"area_cells", figures.area_cells},
+                  {"path", path_json(plan.paths.at(r))},
+                  {"length", figures.length},
+                  {"turns", figures.turns}};
+    if (request.frame) add_world_figures(request, plan, r, entry);
+    robots.push_back(std::move(entry));
   }
   return robots;
+}
+
+json map_frame_json(const PlanRequest& request) {
+  const MapFrame& frame = *request.frame;
+  return {{"frame_id", request.frame_id},
+          {"coverage_cell_m", frame.cell_m},
+          {"origin", json::array({frame.origin.x, frame.origin.y, frame.origin.yaw})},
+          {"rows", frame.rows},
+          {"cols", frame.cols}};
+}
+
+void add_world_metrics(const MapFrame& frame, const Metrics& m, json& metrics) {
+  metrics["makespan_m"] = round_metres(path_length_m(frame, m.llp));
+  metrics["lower_bound_m"] = round_metres(path_length_m(frame, m.lower_bound));
+  metrics["area_m2"] = round_metres(m.free_cells * frame.cell_m * frame.cell_m);
 }
 
 // assignment[r][c]: the robot's index in request order, -1 for obstacles
@@ -59,7 +105,8 @@ bool any_speed_other_than_one(const Problem& problem) {
                      [](const Robot& robot) { return robot.speed != 1.0; });
 }
 
-json metrics_json(const Problem& problem, const Plan& plan) {
+json metrics_json(const PlanRequest& request, const Plan& plan) {
+  const Problem& problem = request.problem;
   const Metrics& m = plan.metrics;
   const Timings& t = plan.timings;
   json metrics = {{"free_cells", m.free_cells},
@@ -76,6 +123,7 @@ json metrics_json(const Problem& problem, const Plan& plan) {
                   {"total_ms", ms3(t.total_ms)}};
   if (plan.options.turn_cost > 0.0) metrics["makespan_cost"] = ratio4(m.makespan_cost);
   if (any_speed_other_than_one(problem)) metrics["makespan_time"] = ratio4(m.makespan_time);
+  if (request.frame) add_world_metrics(*request.frame, m, metrics);
   return metrics;
 }
 
@@ -102,10 +150,12 @@ json algorithm_json(const PlanOptions& options) {
 }  // namespace
 
 nlohmann::json plan_to_json(const PlanRequest& request, const Plan& plan) {
-  return {{"robots", robots_json(request.problem, plan)},
-          {"assignment", assignment_json(request.problem.grid(), plan.partition)},
-          {"metrics", metrics_json(request.problem, plan)},
-          {"algorithm", algorithm_json(plan.options)}};
+  json response = {{"robots", robots_json(request, plan)},
+                   {"assignment", assignment_json(request.problem.grid(), plan.partition)},
+                   {"metrics", metrics_json(request, plan)},
+                   {"algorithm", algorithm_json(plan.options)}};
+  if (request.frame) response["map_frame"] = map_frame_json(request);
+  return response;
 }
 
 }  // namespace gridsweep::api

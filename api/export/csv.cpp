@@ -1,0 +1,39 @@
+// One row a waypoint: robot,seq,x,y (RFC 4180 quoting, LF line ends).
+#include <nlohmann/json.hpp>
+
+#include "api/export/formats.hpp"
+#include "api/export/rounding.hpp"
+
+namespace gridsweep::api {
+
+namespace {
+
+// A field with a comma, quote or line break is quoted, quotes doubled.
+std::string csv_field(const std::string& text) {
+  if (text.find_first_of(",\"\r\n") == std::string::npos) return text;
+  std::string quoted = "\"";
+  for (char ch : text) {
+    if (ch == '"') quoted += '"';
+    quoted += ch;
+  }
+  return quoted + "\"";
+}
+
+// The number as the JSON exports write it, so the figures agree.
+std::string number(double value) { return nlohmann::json(round_metres(value)).dump(); }
+
+}  // namespace
+
+Export render_csv(const ExportPlan& plan) {
+  std::string body = "robot,seq,x,y\n";
+  for (const ExportRobot& robot : plan.robots) {
+    const std::string id = csv_field(robot.id);
+    for (std::size_t i = 0; i < robot.waypoints.size(); ++i) {
+      const Point2D at = robot.waypoints[i].at;
+      body += id + "," + std::to_string(i) + "," + number(at.x) + "," + number(at.y) + "\n";
+    }
+  }
+  return {std::move(body), "text/csv; charset=utf-8; header=present", "csv"};
+}
+
+}  // namespace gridsweep::api

@@ -1,0 +1,99 @@
+#include "api/export/export.hpp"
+
+#include <array>
+#include <charconv>
+#include <limits>
+
+#include <nlohmann/json.hpp>
+
+#include "api/export/formats.hpp"
+
+namespace gridsweep::api {
+
+namespace {
+
+struct FormatName {
+  ExportFormat format;
+  std::string_view name;
+};
+
+constexpr std::array kFormats{FormatName{ExportFormat::kVda5050, "vda5050"},
+                              FormatName{ExportFormat::kNavPath, "nav_path"},
+                              FormatName{ExportFormat::kGeoJson, "geojson"},
+                              FormatName{ExportFormat::kCsv, "csv"}};
+
+constexpr std::string_view kFormatList = "vda5050, nav_path, geojson, csv";
+
+// A query value goes back to the client inside a JSON string; only
+// printable ASCII is echoed, so the problem document always serialises.
+std::string echoed(const std::string& text) {
+  std::string out;
+  for (unsigned char ch : text.substr(0, 40)) out += (ch >= 0x20 && ch < 0x7f) ? static_cast<char>(ch) : '?';
+  if (text.size() > 40) out += "...";
+  return out;
+}
+
+ProblemDetails query_problem(std::string path, std::string message) {
+  return make_problem(ErrorCode::kBadRequest, "the export query is invalid", {{std::move(path), std::move(message)}});
+}
+
+std::optional<int> positive_int(const std::string& text) {
+  int value = 0;
+  auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (text.empty() || ec != std::errc() || ptr != text.data() + text.size() || value < 1) return std::nullopt;
+  return value;
+}
+
+}  // namespace
+
+std::string_view to_string(ExportFormat format) {
+  for (const FormatName& entry : kFormats) {
+    if (entry.format == format) return entry.name;
+  }
+  return "vda5050";
+}
+
+std::optional<ExportFormat> export_format_from(std::string_view name) {
+  for (const FormatName& entry : kFormats) {
+    if (entry.name == name) return entry.format;
+  }
+  return std::nullopt;
+}
+
+std::variant<ExportQuery, ProblemDetails> parse_export_query(const std::optional<std::string>& format,
+                                                             const std::optional<std::string>& max_nodes) {
+  if (!format) return query_problem("/query/format", "is required: one of " + std::string(kFormatList));
+  const auto parsed = export_format_from(*format);
+  if (!parsed) {
+    return query_problem("/query/format",
+                         "must be one of " + std::string(kFormatList) + ", got '" + echoed(*format) + "'");
+  }
+  ExportQuery query{*parsed, std::nullopt};
+  if (!max_nodes) return query;
+  if (*parsed != ExportFormat::kVda5050) {
+    return query_problem("/query/max_nodes", "applies to format=vda5050 only");
+  }
+  query.max_nodes = positive_int(*max_nodes);
+  if (!query.max_nodes) {
+    return query_problem("/query/max_nodes", "must be an integer in [1, " +
+                                                 std::to_string(std::numeric_limits<int>::max()) + "], got '" +
+                                                 echoed(*max_nodes) + "'");
+  }
+  return query;
+}
+
+std::variant<Export, ProblemDetails> render_export(const nlohmann::json& response, const ExportQuery& query,
+                                                   bool pretty) {
+  auto read = read_plan_document(response);
+  if (auto* problem = std::get_if<ProblemDetails>(&read)) return std::move(*problem);
+  const ExportPlan& plan = std::get<ExportPlan>(read);
+  switch (query.format) {
+    case ExportFormat::kVda5050: return render_vda5050(plan, query.max_nodes, pretty);
+    case ExportFormat::kNavPath: return render_nav_path(plan, pretty);
+    case ExportFormat::kGeoJson: return render_geojson(plan, pretty);
+    case ExportFormat::kCsv: return render_csv(plan);
+  }
+  return render_csv(plan);
+}
+
+}  // namespace gridsweep::api
