@@ -327,8 +327,8 @@ function robot_state_text(robot, is_last) {
 
 // Metres and seconds columns, for plans of maps in metres.
 const kRobotFigures = [
-  ['path_length_m', 'Length m'],
-  ['estimated_duration_s', 'Time s'],
+  ['path_length_m', 'm', 'Path length in metres'],
+  ['estimated_duration_s', 's', 'Estimated duration in seconds'],
 ];
 
 function robot_table_extras(response) {
@@ -339,11 +339,14 @@ function render_robot_table_head(response) {
   const head = el('robot-table').tHead.rows[0];
   head.querySelectorAll('[data-figure]').forEach((cell) => cell.remove());
   const state_head = head.cells[head.cells.length - 1];
-  for (const [key, label] of response ? robot_table_extras(response) : []) {
+  for (const [key, label, title] of response ? robot_table_extras(response) : []) {
     const cell = document.createElement('th');
     cell.scope = 'col';
     cell.dataset.figure = key;
-    cell.textContent = label;
+    const abbreviation = document.createElement('abbr');
+    abbreviation.title = title;
+    abbreviation.textContent = label;
+    cell.append(abbreviation);
     head.insertBefore(cell, state_head);
   }
 }
@@ -466,7 +469,7 @@ async function plan() {
     adopt_coverage_grid(state.model, body);
     state.plan = { id: body.id ?? null, response: body };
     if (state.model.world) {
-      sync_world_form();
+      sync_form();
       render_robot_list();
     }
     show_plan();
@@ -654,6 +657,7 @@ async function load_file(file) {
   hide_errors();
   try {
     const model = PlanRequestModel.from_request(JSON.parse(await file.text()));
+    if (model.world) model.world.name = file.name;
     state.edits += 1;
     set_model(model, null);
     history.replaceState(null, '', location.pathname);
