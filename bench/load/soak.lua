@@ -151,7 +151,7 @@ function done(summary, latency, requests)
   local e = summary.errors
   io.write(string.format("socket_errors connect=%d read=%d write=%d timeout=%d\n", e.connect, e.read, e.write,
     e.timeout))
-  io.write(string.format("summary requests=%d seconds=%.1f p50_ms=%.2f p99_ms=%.2f max_ms=%.2f\n",
+  io.write(string.format("summary requests=%d wrk_run_s=%.1f p50_ms=%.2f p99_ms=%.2f max_ms=%.2f\n",
     summary.requests, summary.duration / 1e6, latency:percentile(50) / 1000, latency:percentile(99) / 1000,
     latency.max / 1000))
 end

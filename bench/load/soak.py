@@ -18,11 +18,15 @@ Exits 1 when a check fails.
 
     bench/load/soak.py --build build-soak                  # 10 minutes
     bench/load/soak.py --build build-soak --seconds 60     # a short run
+
+Runs shorter than 2 minutes check answers and /metrics only: their windows
+would still sit in the warm-up, where memory grows by design.
 """
 import argparse
 import http.client
 import os
 import re
+import shutil
 import signal
 import statistics
 import subprocess
@@ -32,6 +36,7 @@ import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.dirname(os.path.dirname(HERE))
+SHORTEST_FLATNESS_RUN_S = 120
 METRIC_LINE = re.compile(
     r'^gridsweep_http_requests_total\{method="([^"]*)",route="([^"]*)",status="(\d+)"\} (\d+)$', re.M)
 
@@ -125,7 +130,7 @@ def windows(samples, seconds):
     minute 1 and the last minute of a 10-minute run."""
     warm = min(60.0, seconds / 5)
     first = [s for s in samples if warm <= s[0] < 2 * warm]
-    last = [s for s in samples if s[0] >= seconds - warm]
+    last = [s for s in samples if seconds - warm <= s[0] < seconds]
     return warm, first, last
 
 
@@ -175,6 +180,11 @@ def check_flat(args, samples, failed):
     print(f"fds: first sample {samples[0][2]}, last {samples[-1][2]}; median {fds_first:g} then {fds_last:g} "
           f"(growth {fds_last - fds_first:+g}, allowed {fd_allowed}); max {max(s[2] for s in samples)}; "
           f"threads {samples[0][3]} -> {samples[-1][3]}")
+    if args.seconds < SHORTEST_FLATNESS_RUN_S:
+        # Minute 0 is warm-up (13 MB idle to 28 MB in the 10-minute run), and
+        # a shorter run's windows still sit inside it.
+        print(f"flatness not checked: a run shorter than {SHORTEST_FLATNESS_RUN_S} s sees mostly the warm-up")
+        return
     if rss_last - rss_first > rss_allowed:
         failed.append(f"RSS grew by {rss_last - rss_first:.1f} MB")
     if fds_last - fds_first > fd_allowed:
@@ -197,6 +207,10 @@ def check_metrics(client_counts, server_counts, failed):
 def main():
     args = parse_args()
     binary = os.path.join(args.build, "gridsweep")
+    if not shutil.which("wrk"):
+        raise SystemExit("soak: wrk is not installed (apt-get install wrk; scripts/setup.sh does)")
+    if not os.access(binary, os.X_OK):
+        raise SystemExit(f"soak: no {binary}; build the gridsweep target first")
     csv_path = args.csv or os.path.join(args.build, "soak.csv")
     with tempfile.TemporaryDirectory(prefix="gridsweep-soak.") as work:
         log_path = os.path.join(work, "server.log")
