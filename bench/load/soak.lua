@@ -120,7 +120,7 @@ local function follow_async(status, headers, body)
       if state == "done" then async_done = async_done + 1 else async_failed = async_failed + 1 end
       table.insert(pending, {id = sent_id, finished = true})
     else
-      -- Still queued or running: ask again after the rest of the cycle.
+      -- Still queued or running: ask again at a later follow-up.
       table.insert(pending, {id = sent_id, finished = false})
     end
   elseif sent_kind == "delete_plan" and status == 204 then
