@@ -170,29 +170,24 @@ const kFree = 0;
 const kOccupied = 1;
 const kUnknown = 2;
 
-// map_server's reading of one pixel: occupancy from the grey level (dark is
-// occupied unless negated), then the two thresholds; `raw` takes the value
-// as an OccupancyGrid value.
-function classify(value, maxval, image) {
-  const occupied = image.occupied_thresh ?? kDefaultOccupiedThresh;
-  const free = image.free_thresh ?? kDefaultFreeThresh;
-  let p;
-  if ((image.mode ?? 'trinary') === 'raw') {
-    if (value > 100) return kUnknown;
-    p = value / 100;
-  } else {
-    p = image.negate ? value / maxval : (maxval - value) / maxval;
-  }
-  if (p > occupied) return kOccupied;
-  if (p < free) return kFree;
+function classify_occupancy(value, thresholds) {
+  if (value < 0 || value > 100) return kUnknown;
+  const p = value / 100;
+  if (p > (thresholds.occupied_thresh ?? kDefaultOccupiedThresh)) return kOccupied;
+  if (p < (thresholds.free_thresh ?? kDefaultFreeThresh)) return kFree;
   return kUnknown;
 }
 
-function classify_occupancy(value, occupancy) {
-  if (value < 0 || value > 100) return kUnknown;
-  const p = value / 100;
-  if (p > (occupancy.occupied_thresh ?? kDefaultOccupiedThresh)) return kOccupied;
-  if (p < (occupancy.free_thresh ?? kDefaultFreeThresh)) return kFree;
+// map_server's reading of one pixel, in the server's arithmetic (so that a
+// grey level on a threshold falls the same side): occupancy from the grey
+// level (dark is occupied unless negated), then the two thresholds; `raw`
+// takes the level, on a 0-255 scale, as an OccupancyGrid value.
+function classify(value, maxval, image) {
+  const shade = value / maxval;
+  if ((image.mode ?? 'trinary') === 'raw') return classify_occupancy(Math.round(shade * 255), image);
+  const p = image.negate ? shade : 1 - shade;
+  if (p > (image.occupied_thresh ?? kDefaultOccupiedThresh)) return kOccupied;
+  if (p < (image.free_thresh ?? kDefaultFreeThresh)) return kFree;
   return kUnknown;
 }
 

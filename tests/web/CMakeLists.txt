@@ -8,6 +8,12 @@ if(NOT GRIDSWEEP_NODE)
   message(STATUS "tests/web: node not found, the browser tests are left out")
   return()
 endif()
+# The page's map_server reader (web/world.js) on its own: node alone.
+add_test(NAME web.world
+  COMMAND ${GRIDSWEEP_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/world.test.mjs
+          --web-dir ${PROJECT_SOURCE_DIR}/web)
+set_tests_properties(web.world PROPERTIES LABELS web TIMEOUT 60)
+
 if(NOT TARGET gridsweep)
   message(STATUS "tests/web: no gridsweep binary in this build, the browser tests are left out")
   return()
