@@ -730,6 +730,11 @@ std::optional<double> read_coverage_cell(const json& map, const OccupancyRaster*
   return number_in(*value, kMinMetres, kMaxMetres, "/map/coverage_cell_m", errors);
 }
 
+// A whole count held in a double, which can be far beyond any integer type.
+std::string count_text(double count) {
+  return count < 1e15 ? std::to_string(static_cast<long long>(count)) : "more than 10^15";
+}
+
 ParsedMap parse_world_map(const json& map, const RequestLimits& limits, Errors& errors) {
   ParsedMap out;
   out.world = true;
@@ -745,8 +750,8 @@ ParsedMap parse_world_map(const json& map, const RequestLimits& limits, Errors& 
   if (!raster || !cell_m || !unknown_is_free || !frame_id) return out;
   const CoverageSize size = coverage_size(*raster, *cell_m);
   if (size.rows * size.cols > static_cast<double>(limits.max_cells)) {
-    errors.add("/map/coverage_cell_m", "makes a coverage grid of " + format_number(size.rows) + "x" +
-                                           format_number(size.cols) + " cells, more than the limit of " +
+    errors.add("/map/coverage_cell_m", "makes a coverage grid of " + count_text(size.rows) + "x" +
+                                           count_text(size.cols) + " cells, more than the limit of " +
                                            std::to_string(limits.max_cells) + "; use larger cells");
     return out;
   }

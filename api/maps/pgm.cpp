@@ -1,5 +1,6 @@
 #include "api/maps/pgm.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <optional>
@@ -29,8 +30,13 @@ std::string show_byte(char ch) {
   return std::string("the byte ") + hex.data();
 }
 
+// A number from a header, which the reader caps rather than overflows.
+std::string number_text(long long value) {
+  return value >= kNumberCap ? "more than " + std::to_string(kNumberCap - 1) : std::to_string(value);
+}
+
 std::string size_text(long long width, long long height) {
-  return std::to_string(width) + "x" + std::to_string(height);
+  return number_text(width) + "x" + number_text(height);
 }
 
 // Reads the whitespace-separated decimal numbers of a header (and of a P2
@@ -63,7 +69,7 @@ class TokenReader {
     if (at_end() || !is_digit(bytes_[pos_])) return std::nullopt;
     long long value = 0;
     while (pos_ < bytes_.size() && is_digit(bytes_[pos_])) {
-      if (value < kNumberCap) value = value * 10 + (bytes_[pos_] - '0');
+      if (value < kNumberCap) value = std::min(kNumberCap, value * 10 + (bytes_[pos_] - '0'));
       ++pos_;
     }
     return value;
@@ -119,7 +125,7 @@ std::optional<DecodeError> check_header(const Header& header, long long max_pixe
   if (header.width < 1) return DecodeError{"has a width of 0; a PGM is at least 1 pixel wide"};
   if (header.height < 1) return DecodeError{"has a height of 0; a PGM is at least 1 pixel high"};
   if (header.maxval < 1 || header.maxval > kMaxMaxval) {
-    return DecodeError{"has maxval " + std::to_string(header.maxval) + "; it must be from 1 to " +
+    return DecodeError{"has maxval " + number_text(header.maxval) + "; it must be from 1 to " +
                        std::to_string(kMaxMaxval)};
   }
   // Divided, not multiplied: the product of two capped numbers can overflow.
