@@ -14,7 +14,7 @@
 #
 # Stages: fast (ctest in build/, all labels but container), asan (ASan+UBSan:
 # unit, api, server, fuzz), tsan (ThreadSanitizer: server), fuzz (libFuzzer on
-# the request parser), format (clang-format), tidy (clang-tidy), container
+# the request parser and the map decoders), format (clang-format), tidy (clang-tidy), container
 # (builds and runs the image). A label with no tests yet is skipped, not failed.
 # Optional: soak (bench/load/soak.py on build/: RSS, fds, /metrics under load).
 set -uo pipefail
@@ -88,8 +88,10 @@ stage_fuzz() {
   configure build-fuzz -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     -DGRIDSWEEP_SANITIZE=address,undefined -DCMAKE_CXX_FLAGS=-fsanitize=fuzzer-no-link \
     -DGRIDSWEEP_FUZZ=ON &&
-    cmake --build build-fuzz -j"$jobs" --target fuzz_plan_request &&
-    scripts/fuzz.sh build-fuzz "$fuzz_seconds"
+    cmake --build build-fuzz -j"$jobs" --target fuzz_plan_request fuzz_pgm &&
+    # The two targets share the stage's time, so the stage does not grow.
+    scripts/fuzz.sh build-fuzz $((fuzz_seconds / 2)) plan_request &&
+    scripts/fuzz.sh build-fuzz $((fuzz_seconds - fuzz_seconds / 2)) pgm
 }
 
 # Names the files that differ; scripts/format.sh rewrites them.
