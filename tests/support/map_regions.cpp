@@ -1,0 +1,56 @@
+#include "tests/support/map_regions.hpp"
+
+#include <array>
+
+namespace gridsweep::testing_support {
+
+std::string numbered_robot_id(int number) {
+  // Built with += rather than "r" + ...: GCC 12 raises a false -Wrestrict on
+  // operator+(const char*, std::string&&) under optimisation.
+  std::string id = "r";
+  id += std::to_string(number);
+  return id;
+}
+
+std::vector<int> free_region_walk(const Grid& grid, int from) {
+  std::vector<bool> seen(static_cast<std::size_t>(grid.size()), false);
+  std::vector<int> walk{from};
+  seen[static_cast<std::size_t>(from)] = true;
+  std::array<int, 4> next{};
+  for (std::size_t head = 0; head < walk.size(); ++head) {
+    const int count = grid.free_neighbours(walk[head], next);
+    for (int k = 0; k < count; ++k) {
+      const int cell = next[static_cast<std::size_t>(k)];
+      if (seen[static_cast<std::size_t>(cell)]) continue;
+      seen[static_cast<std::size_t>(cell)] = true;
+      walk.push_back(cell);
+    }
+  }
+  return walk;
+}
+
+std::vector<bool> reachable_from(const Grid& grid, int from) {
+  std::vector<bool> reached(static_cast<std::size_t>(grid.size()), false);
+  for (int cell : free_region_walk(grid, from)) reached[static_cast<std::size_t>(cell)] = true;
+  return reached;
+}
+
+std::vector<int> largest_free_region(const Grid& grid) {
+  std::vector<int> largest;
+  std::vector<bool> claimed(static_cast<std::size_t>(grid.size()), false);
+  for (int cell = 0; cell < grid.size(); ++cell) {
+    if (!grid.is_free(cell) || claimed[static_cast<std::size_t>(cell)]) continue;
+    std::vector<int> region = free_region_walk(grid, cell);
+    for (int member : region) claimed[static_cast<std::size_t>(member)] = true;
+    if (region.size() > largest.size()) largest = std::move(region);
+  }
+  return largest;
+}
+
+Grid only_region(const Grid& grid, const std::vector<int>& region) {
+  std::vector<bool> blocked(static_cast<std::size_t>(grid.size()), true);
+  for (int cell : region) blocked[static_cast<std::size_t>(cell)] = false;
+  return Grid(grid.rows(), grid.cols(), std::move(blocked));
+}
+
+}  // namespace gridsweep::testing_support
