@@ -4,15 +4,17 @@
 
 #include "core/planner.hpp"
 #include "generated_maps.hpp"
+#include "tests/support/drawn_map.hpp"
+#include "tests/support/plan_checks.hpp"
 
 namespace gridsweep {
 namespace {
 
+using testing_support::drawn_problem;
 using testing_support::is_valid_plan;
-using testing_support::problem_from_ascii;
 
 Plan plan_checked(const std::string& drawing, bool refine = false) {
-  const Problem problem = problem_from_ascii(drawing);
+  const Problem problem = drawn_problem(drawing);
   PlanOptions options;
   options.refine = refine;
   Plan result = plan(problem, options);
@@ -21,28 +23,28 @@ Plan plan_checked(const std::string& drawing, bool refine = false) {
 }
 
 TEST(EdgeCases, OneByOneMap) {
-  const Plan p = plan_checked("A\n");
+  const Plan p = plan_checked("0\n");
   EXPECT_EQ(p.metrics.llp, 1);
   EXPECT_EQ(p.metrics.tpt, 0);
   EXPECT_EQ(p.metrics.lower_bound, 1);
 }
 
 TEST(EdgeCases, SingleRowFromTheMiddle) {
-  const Plan p = plan_checked("....A....\n");
+  const Plan p = plan_checked("....0....\n");
   // Out to one end and back past the start to the other end.
   EXPECT_EQ(p.metrics.llp, 4 + 1 + 4 + 4);
   EXPECT_EQ(p.metrics.lower_bound, 9);
 }
 
 TEST(EdgeCases, SingleRowFromTheEndIsExact) {
-  const Plan p = plan_checked("A........\n");
+  const Plan p = plan_checked("0........\n");
   EXPECT_EQ(p.metrics.llp, 9);
   EXPECT_EQ(p.metrics.tpt, 0);
 }
 
 TEST(EdgeCases, OpenSquareOfMegaCellsIsHamiltonian) {
   const Plan p = plan_checked(R"(
-A.......
+0.......
 ........
 ........
 ........
@@ -54,7 +56,7 @@ A.......
 
 TEST(EdgeCases, Ring) {
   plan_checked(R"(
-A.......
+0.......
 .######.
 .######.
 ........
@@ -63,11 +65,11 @@ A.......
 
 TEST(EdgeCases, OneWideCorridorsAndMaze) {
   plan_checked(R"(
-A.#.......
+0.#.......
 #.#.####.#
 #...#..#.#
 ###.#.##.#
-#.....#..B
+#.....#..1
 #.###.####
 #.........
 )");
@@ -75,40 +77,40 @@ A.#.......
 
 TEST(EdgeCases, RoomsWithDoors) {
   plan_checked(R"(
-A....#.....
+0....#.....
 .....#.....
 ...........
-.....#...B.
+.....#...1.
 ######.####
 .....#.....
-..C........
-.....#....D
+..2........
+.....#....3
 )");
 }
 
 TEST(EdgeCases, RobotsSideBySide) {
   plan_checked(R"(
 ..........
-....AB....
-....CD....
+....01....
+....23....
 ..........
 )");
 }
 
 TEST(EdgeCases, AsManyRobotsAsCells) {
-  const Plan p = plan_checked("AB\nCD\n");
+  const Plan p = plan_checked("01\n23\n");
   EXPECT_EQ(p.metrics.llp, 1);
   EXPECT_EQ(p.metrics.total_length, 4);
 }
 
 TEST(EdgeCases, AsManyRobotsAsCellsInACorridor) {
-  const Plan p = plan_checked("ABCDEFG\n");
+  const Plan p = plan_checked("0123456\n");
   EXPECT_EQ(p.metrics.llp, 1);
 }
 
 TEST(EdgeCases, UnreachableCellsAreRejectedOrIgnored) {
-  const Problem problem = problem_from_ascii(R"(
-A..#..
+  const Problem problem = drawn_problem(R"(
+0..#..
 ...#..
 )");
   PlanOptions options;

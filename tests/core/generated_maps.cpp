@@ -1,73 +1,16 @@
 #include "generated_maps.hpp"
 
 #include <algorithm>
-#include <cctype>
-#include <deque>
+#include <cstdio>
 #include <fstream>
 #include <random>
 #include <sstream>
+#include <stdexcept>
+#include <vector>
 
-#include "core/validate.hpp"
+#include "tests/support/map_regions.hpp"
 
 namespace gridsweep::testing_support {
-
-Problem problem_from_ascii(const std::string& drawing) {
-  std::vector<std::string> lines;
-  std::istringstream in(drawing);
-  for (std::string line; std::getline(in, line);) {
-    if (!line.empty()) lines.push_back(line);
-  }
-  std::vector<Robot> robots;
-  for (std::size_t r = 0; r < lines.size(); ++r) {
-    for (std::size_t c = 0; c < lines[r].size(); ++c) {
-      const char ch = lines[r][c];
-      if (std::isalnum(static_cast<unsigned char>(ch)) != 0) {
-        robots.push_back({std::string(1, ch), {static_cast<int>(r), static_cast<int>(c)}});
-        lines[r][c] = '.';
-      }
-    }
-  }
-  std::sort(robots.begin(), robots.end(), [](const Robot& a, const Robot& b) { return a.id < b.id; });
-  return Problem(Grid::from_ascii(lines), robots);
-}
-
-namespace {
-
-std::vector<bool> largest_region_only(int rows, int cols, std::vector<bool> blocked) {
-  std::vector<int> label(blocked.size(), -1);
-  int best_label = -1;
-  std::size_t best_size = 0;
-  for (int seed = 0; seed < rows * cols; ++seed) {
-    if (blocked[static_cast<std::size_t>(seed)] || label[static_cast<std::size_t>(seed)] >= 0) continue;
-    std::deque<int> queue{seed};
-    label[static_cast<std::size_t>(seed)] = seed;
-    std::size_t size = 0;
-    while (!queue.empty()) {
-      const int i = queue.front();
-      queue.pop_front();
-      ++size;
-      const int r = i / cols;
-      const int c = i % cols;
-      const int around[4][2] = {{r - 1, c}, {r + 1, c}, {r, c - 1}, {r, c + 1}};
-      for (const auto& rc : around) {
-        if (rc[0] < 0 || rc[1] < 0 || rc[0] >= rows || rc[1] >= cols) continue;
-        const int j = rc[0] * cols + rc[1];
-        if (!blocked[static_cast<std::size_t>(j)] && label[static_cast<std::size_t>(j)] < 0) {
-          label[static_cast<std::size_t>(j)] = seed;
-          queue.push_back(j);
-        }
-      }
-    }
-    if (size > best_size) {
-      best_size = size;
-      best_label = seed;
-    }
-  }
-  for (std::size_t i = 0; i < blocked.size(); ++i) blocked[i] = blocked[i] || label[i] != best_label;
-  return blocked;
-}
-
-}  // namespace
 
 Problem generated_problem(const MapSpec& spec) {
   std::mt19937_64 rng(spec.seed);
@@ -89,27 +32,20 @@ Problem generated_problem(const MapSpec& spec) {
       }
     }
   }
-  blocked = largest_region_only(spec.rows, spec.cols, std::move(blocked));
+  const Grid rough(spec.rows, spec.cols, std::move(blocked));
+  Grid grid = only_region(rough, largest_free_region(rough));
   std::vector<int> free_cells;
   for (int i = 0; i < cells; ++i) {
-    if (!blocked[static_cast<std::size_t>(i)]) free_cells.push_back(i);
+    if (grid.is_free(i)) free_cells.push_back(i);
   }
   std::shuffle(free_cells.begin(), free_cells.end(), rng);
   const int n = std::min<int>(spec.robots, static_cast<int>(free_cells.size()));
   std::vector<Robot> robots;
   for (int r = 0; r < n; ++r) {
     const int i = free_cells[static_cast<std::size_t>(r)];
-    robots.push_back({std::string("r").append(std::to_string(r + 1)), {i / spec.cols, i % spec.cols}});
+    robots.push_back({numbered_robot_id(r + 1), grid.cell(i)});
   }
-  return Problem(Grid(spec.rows, spec.cols, std::move(blocked)), std::move(robots));
-}
-
-::testing::AssertionResult is_valid_plan(const Problem& problem, const Plan& plan) {
-  const std::vector<Violation> violations = validate(problem, plan);
-  if (violations.empty()) return ::testing::AssertionSuccess();
-  auto failure = ::testing::AssertionFailure();
-  for (const Violation& v : violations) failure << "\n  [" << v.rule << "] " << v.message;
-  return failure;
+  return Problem(std::move(grid), std::move(robots));
 }
 
 namespace {

@@ -5,6 +5,7 @@
 #include "core/planner.hpp"
 #include "generated_maps.hpp"
 #include "tests/property_count.hpp"
+#include "tests/support/plan_checks.hpp"
 
 namespace gridsweep {
 namespace {

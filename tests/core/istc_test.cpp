@@ -6,11 +6,12 @@
 #include "core/coverage/istc.hpp"
 #include "core/metrics.hpp"
 #include "generated_maps.hpp"
+#include "tests/support/drawn_map.hpp"
 
 namespace gridsweep {
 namespace {
 
-using testing_support::problem_from_ascii;
+using testing_support::drawn_problem;
 
 CoveragePath cover(const Problem& problem) {
   SubArea area;
@@ -39,10 +40,10 @@ CoveragePath cover(const Problem& problem) {
 }
 
 TEST(Istc, WholeMegaCellsGiveAHamiltonianPath) {
-  const Problem problem = problem_from_ascii(R"(
+  const Problem problem = drawn_problem(R"(
 ..##....
 ..##....
-...A....
+...0....
 ........
 ##..##..
 ##..##..
@@ -54,8 +55,8 @@ TEST(Istc, WholeMegaCellsGiveAHamiltonianPath) {
 }
 
 TEST(Istc, StartOutsideTheMegaCellsWalksToThem) {
-  const Problem problem = problem_from_ascii(R"(
-A#....
+  const Problem problem = drawn_problem(R"(
+0#....
 .#....
 ......
 )");
@@ -67,8 +68,8 @@ A#....
 TEST(Istc, AStripBesideTheTreeCostsOneStepACell) {
   // The bottom row lies outside every mega-cell; the detour along it
   // rejoins the cycle, so no cell is visited twice.
-  const Problem problem = problem_from_ascii(R"(
-A...
+  const Problem problem = drawn_problem(R"(
+0...
 ....
 ....
 )");
@@ -78,8 +79,8 @@ A...
 }
 
 TEST(Istc, NoMegaCellsAtAll) {
-  const Problem problem = problem_from_ascii(R"(
-A.#.#
+  const Problem problem = drawn_problem(R"(
+0.#.#
 #...#
 ..#..
 )");

@@ -9,19 +9,20 @@
 #include "core/partition/rpep.hpp"
 #include "core/validate.hpp"
 #include "generated_maps.hpp"
+#include "tests/support/drawn_map.hpp"
 
 namespace gridsweep {
 namespace {
 
-using testing_support::problem_from_ascii;
+using testing_support::drawn_problem;
 
 int owner_at(const Problem& problem, const Partition& p, int row, int col) {
   return p.owner_of(problem.grid().index({row, col}));
 }
 
 TEST(RpepFreeState, ASingleRobotClaimsEveryCell) {
-  const Problem problem = problem_from_ascii(R"(
-A....
+  const Problem problem = drawn_problem(R"(
+0....
 .....
 ..#..
 )");
@@ -34,19 +35,19 @@ A....
 TEST(RpepFreeState, RobotsInACorridorSplitItBetweenThem) {
   // Each robot can only grow along the corridor, one cell a round, so the
   // corridor is split where they meet.
-  const Problem problem = problem_from_ascii("A........B\n");
+  const Problem problem = drawn_problem("0........1\n");
   const Partition p = partition_rpep(problem, {}, {});
   EXPECT_EQ(p.area_sizes(2), (std::vector<int>{5, 5}));
 }
 
 TEST(RpepFreeState, DistanceRewardSendsRobotsApart) {
-  // With k2 = 0 only RFD counts: robot A's first step goes away from B.
-  const Problem problem = problem_from_ascii(R"(
+  // With k2 = 0 only RFD counts: robot 0's first step goes away from 1.
+  const Problem problem = drawn_problem(R"(
 .....
-..A..
+..0..
 .....
 .....
-..B..
+..1..
 )");
   const Partition p = partition_rpep(problem, {1.0, 0.0}, {});
   EXPECT_EQ(owner_at(problem, p, 0, 2), 0);
@@ -54,10 +55,10 @@ TEST(RpepFreeState, DistanceRewardSendsRobotsApart) {
 }
 
 TEST(RpepFreeState, StraightnessRewardKeepsGoingStraight) {
-  // With k1 = 0 only RFA counts: once moving right, A keeps going right
+  // With k1 = 0 only RFA counts: once moving right, robot 0 keeps going right
   // along the top row before it ever turns.
-  const Problem problem = problem_from_ascii(R"(
-A......
+  const Problem problem = drawn_problem(R"(
+0......
 .......
 )");
   const Partition p = partition_rpep(problem, {0.0, 1.0}, {});
@@ -65,11 +66,11 @@ A......
 }
 
 TEST(RpepPseudoBlockingState, AStuckRobotJumpsToItsFrontierAndGoesOn) {
-  // A walks into the dead end on the right first (straight ahead), then is
+  // Robot 0 walks into the dead end on the right first (straight ahead), then is
   // pseudo-blocked and resumes from a frontier cell of its sub-area: in the
   // end it claims every cell, since it is alone.
-  const Problem problem = problem_from_ascii(R"(
-A....#
+  const Problem problem = drawn_problem(R"(
+0....#
 .###..
 ......
 )");
@@ -78,23 +79,23 @@ A....#
 }
 
 TEST(RpepBlockingState, AnEnclosedRobotStopsWhileOthersGoOn) {
-  // B is walled into a pocket of two cells; A gets all the rest.
-  const Problem problem = problem_from_ascii(R"(
-A.....
+  // Robot 1 is walled into a pocket of two cells; 0 gets all the rest.
+  const Problem problem = drawn_problem(R"(
+0.....
 ......
 ######
-#B.###
+#1.###
 )");
   const Partition p = partition_rpep(problem, {}, {});
   EXPECT_EQ(p.area_sizes(2), (std::vector<int>{12, 2}));
 }
 
 TEST(Redistribution, EvensOutAnUnbalancedPartition) {
-  const Problem problem = problem_from_ascii(R"(
-A.........
+  const Problem problem = drawn_problem(R"(
+0.........
 ..........
 ..........
-.........B
+.........1
 )");
   Partition p{std::vector<int>(40, 0)};
   p.owner[static_cast<std::size_t>(problem.start_index(1))] = 1;
@@ -103,11 +104,11 @@ A.........
 }
 
 TEST(Redistribution, NeverTakesADonorsStartNorDisconnectsIt) {
-  // B's only link to most of its cells is the corridor cell next to its
-  // start; A may not cut it.
-  const Problem problem = problem_from_ascii(R"(
-A.#.....
-..B.....
+  // Robot 1's only link to most of its cells is the corridor cell next to its
+  // start; robot 0 may not cut it.
+  const Problem problem = drawn_problem(R"(
+0.#.....
+..1.....
 ..#.....
 )");
   Partition p = partition_rpep(problem, {}, {});
