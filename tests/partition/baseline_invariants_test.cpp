@@ -11,11 +11,12 @@
 #include "core/partition/darp.hpp"
 #include "core/partition/voronoi.hpp"
 #include "partition_checks.hpp"
+#include "tests/support/drawn_map.hpp"
 
 namespace gridsweep {
 namespace {
 
-using testing_support::ascii_problem;
+using testing_support::drawn_problem;
 using testing_support::is_valid_partition;
 using testing_support::random_problem;
 
@@ -58,24 +59,24 @@ TEST_P(BaselineInvariants, SameInputGivesSamePartition) {
 }
 
 TEST_P(BaselineInvariants, SingleCell) {
-  const Problem problem = ascii_problem("0\n");
+  const Problem problem = drawn_problem("0\n");
   const Partition partition = GetParam().run(problem);
   EXPECT_TRUE(is_valid_partition(problem, partition));
   EXPECT_EQ(partition.owner_of(0), 0);
 }
 
 TEST_P(BaselineInvariants, SingleRow) {
-  const Problem problem = ascii_problem("0......1...#..2.\n");
+  const Problem problem = drawn_problem("0......1...#..2.\n");
   EXPECT_TRUE(is_valid_partition(problem, GetParam().run(problem)));
 }
 
 TEST_P(BaselineInvariants, SingleColumn) {
-  const Problem problem = ascii_problem("0\n.\n.\n#\n.\n1\n");
+  const Problem problem = drawn_problem("0\n.\n.\n#\n.\n1\n");
   EXPECT_TRUE(is_valid_partition(problem, GetParam().run(problem)));
 }
 
 TEST_P(BaselineInvariants, AsManyRobotsAsCells) {
-  const Problem problem = ascii_problem(R"(
+  const Problem problem = drawn_problem(R"(
 012
 3#4
 567
@@ -89,7 +90,7 @@ TEST_P(BaselineInvariants, AsManyRobotsAsCells) {
 }
 
 TEST_P(BaselineInvariants, RobotsSideBySide) {
-  const Problem problem = ascii_problem(R"(
+  const Problem problem = drawn_problem(R"(
 ..........
 ..0123....
 ..........
@@ -99,7 +100,7 @@ TEST_P(BaselineInvariants, RobotsSideBySide) {
 }
 
 TEST_P(BaselineInvariants, OneWideCorridors) {
-  const Problem problem = ascii_problem(R"(
+  const Problem problem = drawn_problem(R"(
 0.........#.....
 #########.#.###.
 ..........#...#.
@@ -112,7 +113,7 @@ TEST_P(BaselineInvariants, OneWideCorridors) {
 }
 
 TEST_P(BaselineInvariants, RobotsInSeparateComponents) {
-  const Problem problem = ascii_problem(R"(
+  const Problem problem = drawn_problem(R"(
 0....#..1.
 .....#....
 ....2#....
@@ -121,7 +122,7 @@ TEST_P(BaselineInvariants, RobotsInSeparateComponents) {
 }
 
 TEST_P(BaselineInvariants, UnreachableCellsStayOwnerless) {
-  const Problem problem = ascii_problem(R"(
+  const Problem problem = drawn_problem(R"(
 0.....
 ####..
 ..#...

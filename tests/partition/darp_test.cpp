@@ -7,11 +7,12 @@
 #include "core/partition/voronoi.hpp"
 #include "partition_checks.hpp"
 #include "tests/property_count.hpp"
+#include "tests/support/drawn_map.hpp"
 
 namespace gridsweep {
 namespace {
 
-using testing_support::ascii_problem;
+using testing_support::drawn_problem;
 using testing_support::is_valid_partition;
 using testing_support::random_problem;
 using testing_support::worst_share_deviation;
@@ -52,7 +53,7 @@ TEST(Darp, NeverLessBalancedThanVoronoi) {
 }
 
 TEST(Darp, BalancesRobotsStartingInOneCorner) {
-  const Problem problem = ascii_problem(R"(
+  const Problem problem = drawn_problem(R"(
 0.1.................
 ....................
 2.3.................
@@ -76,7 +77,7 @@ TEST(Darp, BalancesRobotsStartingInOneCorner) {
 }
 
 TEST(Darp, BalancesAroundObstacles) {
-  const Problem problem = ascii_problem(R"(
+  const Problem problem = drawn_problem(R"(
 0.........#.........
 ..........#.........
 ...####...#...####..

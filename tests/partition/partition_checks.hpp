@@ -5,73 +5,16 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <random>
-#include <sstream>
-#include <string>
 #include <vector>
 
 #include "core/partition/partition.hpp"
 #include "core/problem.hpp"
+#include "tests/support/map_regions.hpp"
 
 namespace gridsweep::testing_support {
-
-// Built with += rather than "r" + ...: GCC 12 raises a false -Wrestrict on
-// operator+(const char*, std::string&&) under optimisation.
-inline std::string robot_id(int robot) {
-  std::string id = "r";
-  id += std::to_string(robot);
-  return id;
-}
-
-/// Robot index of a start marker: '0'-'9' are robots 0-9, 'A'-'Z' 10-35.
-inline int robot_of_marker(char ch) {
-  if (ch >= '0' && ch <= '9') return ch - '0';
-  if (ch >= 'A' && ch <= 'Z') return 10 + (ch - 'A');
-  return -1;
-}
-
-/// A problem drawn as ASCII: '.' free, '#' obstacle, a robot marker is a free
-/// cell where that robot starts. Leading and trailing blank lines are
-/// ignored, so maps can be raw string literals.
-inline Problem ascii_problem(const std::string& drawing) {
-  std::vector<std::string> lines;
-  std::istringstream in(drawing);
-  for (std::string line; std::getline(in, line);) {
-    if (!line.empty()) lines.push_back(line);
-  }
-  std::vector<Robot> robots;
-  for (std::size_t r = 0; r < lines.size(); ++r) {
-    for (std::size_t c = 0; c < lines[r].size(); ++c) {
-      const int robot = robot_of_marker(lines[r][c]);
-      if (robot < 0) continue;
-      if (robots.size() <= static_cast<std::size_t>(robot))
-        robots.resize(static_cast<std::size_t>(robot) + 1);
-      robots[static_cast<std::size_t>(robot)] =
-          Robot{robot_id(robot), {static_cast<int>(r), static_cast<int>(c)}};
-      lines[r][c] = '.';
-    }
-  }
-  return Problem(Grid::from_ascii(lines), std::move(robots));
-}
-
-/// Free cells 4-connected to `from`.
-inline std::vector<bool> reachable_from(const Grid& grid, int from) {
-  std::vector<bool> seen(static_cast<std::size_t>(grid.size()), false);
-  std::vector<int> queue{from};
-  seen[static_cast<std::size_t>(from)] = true;
-  std::array<int, 4> next{};
-  for (std::size_t head = 0; head < queue.size(); ++head) {
-    const int count = grid.free_neighbours(queue[head], next);
-    for (int k = 0; k < count; ++k) {
-      const int cell = next[static_cast<std::size_t>(k)];
-      if (seen[static_cast<std::size_t>(cell)]) continue;
-      seen[static_cast<std::size_t>(cell)] = true;
-      queue.push_back(cell);
-    }
-  }
-  return seen;
-}
 
 /// A random map of random rectangles (up to 45 % obstacles) with 1 to 12
 /// robots. Free cells outside the largest free component are blocked, so
@@ -96,32 +39,18 @@ inline Problem random_problem(std::uint64_t seed) {
     if (std::count(blocked.begin(), blocked.end(), true) * 100 > 45LL * rows * cols) break;
   }
   blocked[static_cast<std::size_t>(uniform(0, rows * cols - 1))] = false;  // at least one free cell
-  const Grid rough(rows, cols, blocked);
-  std::vector<bool> best_component;
-  long best_size = 0;
-  std::vector<bool> claimed(static_cast<std::size_t>(rough.size()), false);
-  for (int cell = 0; cell < rough.size(); ++cell) {
-    if (!rough.is_free(cell) || claimed[static_cast<std::size_t>(cell)]) continue;
-    std::vector<bool> component = reachable_from(rough, cell);
-    const long size = std::count(component.begin(), component.end(), true);
-    for (std::size_t i = 0; i < component.size(); ++i) claimed[i] = claimed[i] || component[i];
-    if (size > best_size) {
-      best_size = size;
-      best_component = std::move(component);
-    }
-  }
+  const Grid rough(rows, cols, std::move(blocked));
+  Grid grid = only_region(rough, largest_free_region(rough));
   std::vector<int> free_cells;
-  for (int cell = 0; cell < rough.size(); ++cell) {
-    blocked[static_cast<std::size_t>(cell)] = !best_component[static_cast<std::size_t>(cell)];
-    if (best_component[static_cast<std::size_t>(cell)]) free_cells.push_back(cell);
+  for (int cell = 0; cell < grid.size(); ++cell) {
+    if (grid.is_free(cell)) free_cells.push_back(cell);
   }
-  Grid grid(rows, cols, blocked);
   std::shuffle(free_cells.begin(), free_cells.end(), rng);
   const int robot_count = uniform(1, std::min(12, static_cast<int>(free_cells.size())));
   std::vector<Robot> robots;
   robots.reserve(static_cast<std::size_t>(robot_count));
   for (int robot = 0; robot < robot_count; ++robot) {
-    robots.push_back(Robot{robot_id(robot), grid.cell(free_cells[static_cast<std::size_t>(robot)])});
+    robots.push_back(Robot{numbered_robot_id(robot), grid.cell(free_cells[static_cast<std::size_t>(robot)])});
   }
   return Problem(std::move(grid), std::move(robots));
 }

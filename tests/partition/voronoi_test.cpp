@@ -6,11 +6,12 @@
 #include "core/partition/voronoi.hpp"
 #include "partition_checks.hpp"
 #include "tests/property_count.hpp"
+#include "tests/support/drawn_map.hpp"
 
 namespace gridsweep {
 namespace {
 
-using testing_support::ascii_problem;
+using testing_support::drawn_problem;
 using testing_support::random_problem;
 
 constexpr int kUnreached = std::numeric_limits<int>::max();
@@ -33,7 +34,7 @@ std::vector<int> bfs_from(const Grid& grid, int start) {
 }
 
 TEST(Voronoi, TiesGoToTheLowerRobotIndex) {
-  const Problem problem = ascii_problem(R"(
+  const Problem problem = drawn_problem(R"(
 0....
 .....
 ....1
