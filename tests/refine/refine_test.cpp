@@ -8,7 +8,6 @@
 #include <algorithm>
 #include <chrono>
 #include <random>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -16,38 +15,16 @@
 #include "core/metrics.hpp"
 #include "core/planner.hpp"
 #include "core/refine/refine.hpp"
-#include "core/validate.hpp"
 #include "tests/property_count.hpp"
+#include "tests/support/drawn_map.hpp"
+#include "tests/support/map_regions.hpp"
+#include "tests/support/plan_checks.hpp"
 
 namespace gridsweep {
 namespace {
 
-std::string robot_name(int r) {
-  std::string id = "r";
-  id += std::to_string(r);
-  return id;
-}
-
-/// A drawn map: '.' free, '#' obstacle, '0'-'9' a robot's start.
-Problem drawn(const std::string& drawing) {
-  std::vector<std::string> lines;
-  std::istringstream in(drawing);
-  for (std::string line; std::getline(in, line);) {
-    if (!line.empty()) lines.push_back(line);
-  }
-  std::vector<Robot> robots;
-  for (std::size_t r = 0; r < lines.size(); ++r) {
-    for (std::size_t c = 0; c < lines[r].size(); ++c) {
-      const char ch = lines[r][c];
-      if (ch < '0' || ch > '9') continue;
-      const auto k = static_cast<std::size_t>(ch - '0');
-      if (robots.size() <= k) robots.resize(k + 1);
-      robots[k] = Robot{robot_name(static_cast<int>(k)), {static_cast<int>(r), static_cast<int>(c)}};
-      lines[r][c] = '.';
-    }
-  }
-  return Problem(Grid::from_ascii(lines), std::move(robots));
-}
+using testing_support::drawn_problem;
+using testing_support::numbered_robot_id;
 
 /// A seeded random map: obstacles at the given density, then every free
 /// cell outside the largest connected region blocked, so that all of it is
@@ -62,39 +39,14 @@ Problem generated(std::uint64_t seed) {
   for (auto&& b : blocked) b = obstacle(rng);
   blocked[0] = false;
   const Grid raw(rows, cols, blocked);
-  std::vector<int> region(static_cast<std::size_t>(raw.size()), -1);
-  std::vector<std::vector<int>> regions;
-  std::array<int, 4> next{};
-  for (int i = 0; i < raw.size(); ++i) {
-    if (!raw.is_free(i) || region[static_cast<std::size_t>(i)] >= 0) continue;
-    std::vector<int> cells{i};
-    region[static_cast<std::size_t>(i)] = static_cast<int>(regions.size());
-    for (std::size_t h = 0; h < cells.size(); ++h) {
-      const int n = raw.free_neighbours(cells[h], next);
-      for (int k = 0; k < n; ++k) {
-        const int j = next[static_cast<std::size_t>(k)];
-        if (region[static_cast<std::size_t>(j)] < 0) {
-          region[static_cast<std::size_t>(j)] = static_cast<int>(regions.size());
-          cells.push_back(j);
-        }
-      }
-    }
-    regions.push_back(std::move(cells));
-  }
-  const auto largest = std::max_element(regions.begin(), regions.end(),
-                                        [](const auto& a, const auto& b) { return a.size() < b.size(); });
-  std::vector<int> others;
-  for (const auto& cells : regions) {
-    if (&cells != &*largest) others.insert(others.end(), cells.begin(), cells.end());
-  }
-  Grid grid = raw.with_blocked(others);
-  std::vector<int> free_cells = *largest;
+  std::vector<int> free_cells = testing_support::largest_free_region(raw);
+  Grid grid = testing_support::only_region(raw, free_cells);
   std::shuffle(free_cells.begin(), free_cells.end(), rng);
   const int most = std::min<int>(8, static_cast<int>(free_cells.size()));
   const int count = std::uniform_int_distribution<int>(1, most)(rng);
   std::vector<Robot> robots;
   for (int r = 0; r < count; ++r) {
-    robots.push_back(Robot{robot_name(r), grid.cell(free_cells[static_cast<std::size_t>(r)])});
+    robots.push_back(Robot{numbered_robot_id(r), grid.cell(free_cells[static_cast<std::size_t>(r)])});
   }
   return Problem(std::move(grid), std::move(robots));
 }
@@ -117,9 +69,7 @@ PlanOptions unrefined() {
 }
 
 void expect_valid(const Problem& problem, const Plan& plan, const std::string& what) {
-  const std::vector<Violation> violations = validate(problem, plan);
-  EXPECT_TRUE(violations.empty()) << what << ": " << violations.front().rule << ": "
-                                  << violations.front().message;
+  EXPECT_TRUE(testing_support::is_valid_plan(problem, plan)) << what;
 }
 
 TEST(RefineGenerated, KeepsEveryInvariantAndNeverWorsensLlp) {
@@ -229,7 +179,7 @@ TEST(RefineSpeeds, AFasterRobotTakesMoreCells) {
 ....................
 ....................
 )";
-  const Problem equal = drawn(map);
+  const Problem equal = drawn_problem(map);
   std::vector<Robot> robots = equal.robots();
   robots[0].speed = 2.0;
   const Problem faster(equal.grid(), robots);
@@ -243,7 +193,7 @@ TEST(RefineSpeeds, AFasterRobotTakesMoreCells) {
 }
 
 TEST(RefineSpeeds, ASlowerRobotTakesFewerCells) {
-  const Problem equal = drawn(R"(
+  const Problem equal = drawn_problem(R"(
 0.........
 ..........
 ..........
@@ -270,7 +220,7 @@ struct EdgeCase {
 class RefineEdgeCases : public ::testing::TestWithParam<EdgeCase> {};
 
 TEST_P(RefineEdgeCases, ValidAndNoWorse) {
-  const Problem problem = drawn(GetParam().map);
+  const Problem problem = drawn_problem(GetParam().map);
   const Plan before = plan(problem, unrefined());
   const Plan after = plan(problem, PlanOptions{});
   expect_valid(problem, after, GetParam().name);
@@ -300,7 +250,7 @@ TEST(RefineQuality, OpenSquaresComeOutOptimal) {
     if (r == 12) row[3] = '2', row[12] = '3';
     map += row + "\n";
   }
-  const Problem problem = drawn(map);
+  const Problem problem = drawn_problem(map);
   const Plan after = plan(problem, PlanOptions{});
   expect_valid(problem, after, "open square");
   EXPECT_LE(after.metrics.llp, after.metrics.lower_bound + after.metrics.lower_bound / 20);
