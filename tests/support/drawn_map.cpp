@@ -13,15 +13,6 @@ namespace {
 
 constexpr std::string_view kRobotMarkers = "0123456789ABCDEFGHIJKLMNOPQRSTUVWXYZ";
 
-std::vector<std::string> drawn_rows(const std::string& drawing) {
-  std::vector<std::string> rows;
-  std::istringstream in(drawing);
-  for (std::string line; std::getline(in, line);) {
-    if (!line.empty()) rows.push_back(line);
-  }
-  return rows;
-}
-
 std::string marker_text(std::size_t robot) { return std::string("'") + kRobotMarkers[robot] + "'"; }
 
 /// The start of each marker's robot, by robot index; each marker found is
@@ -60,8 +51,17 @@ std::vector<Robot> robots_in_marker_order(const std::vector<std::optional<Cell>>
 
 }  // namespace
 
+std::vector<std::string> drawing_rows(std::string_view drawing) {
+  std::vector<std::string> rows;
+  std::istringstream in{std::string(drawing)};
+  for (std::string line; std::getline(in, line);) {
+    if (!line.empty()) rows.push_back(line);
+  }
+  return rows;
+}
+
 Problem drawn_problem(const std::string& drawing) {
-  std::vector<std::string> rows = drawn_rows(drawing);
+  std::vector<std::string> rows = drawing_rows(drawing);
   const std::vector<Robot> robots = robots_in_marker_order(take_robot_starts(rows));
   return Problem(Grid::from_ascii(rows), robots);
 }

@@ -1,6 +1,8 @@
 #pragma once
 
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include "core/problem.hpp"
 
@@ -19,5 +21,10 @@ namespace gridsweep::testing_support {
 /// Throws std::invalid_argument on any other character, rows of unequal
 /// length, a marker drawn twice or one left out before a later one.
 Problem drawn_problem(const std::string& drawing);
+
+/// The rows of a drawing with its blank lines skipped, as drawn_problem
+/// reads them; for tests that draw something else than a problem (a raster,
+/// an occupancy grid) in a raw string literal.
+std::vector<std::string> drawing_rows(std::string_view drawing);
 
 }  // namespace gridsweep::testing_support

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 namespace gridsweep::testing_support {
 namespace {
@@ -32,6 +34,11 @@ TEST(DrawnMap, LettersFollowTheDigits) {
   EXPECT_EQ(problem.robots()[10].start, (Cell{0, 11}));
   EXPECT_EQ(problem.robots()[11].id, "r11");
   EXPECT_EQ(problem.robots()[11].start, (Cell{0, 0}));
+}
+
+TEST(DrawnMap, RowsSkipBlankLinesAndKeepTheLastUnterminatedOne) {
+  EXPECT_EQ(drawing_rows("\n.#\n\n#.\n"), (std::vector<std::string>{".#", "#."}));
+  EXPECT_EQ(drawing_rows(".?\n#."), (std::vector<std::string>{".?", "#."}));
 }
 
 TEST(DrawnMap, RefusesAMarkerDrawnTwice) { EXPECT_THROW(drawn_problem("0..0\n"), std::invalid_argument); }
