@@ -84,13 +84,77 @@ constexpr std::string_view kDocument = R"openapi({
     },
     "schemas": {
       "Cell": {"type": "array", "items": {"type": "integer"}, "minItems": 2, "maxItems": 2, "description": "[row, col], zero-based."},
+      "CellsMap": {
+        "type": "object",
+        "required": ["rows", "cols", "cells"],
+        "additionalProperties": false,
+        "properties": {"rows": {"type": "integer", "minimum": 1}, "cols": {"type": "integer", "minimum": 1},
+                       "cells": {"type": "array", "items": {"type": "string", "pattern": "^[.#]*$"}, "description": "One string per row, row 0 at the top: '.' free, '#' obstacle."}}
+      },
+      "Origin": {"type": "array", "items": {"type": "number"}, "minItems": 3, "maxItems": 3, "description": "[x, y, yaw] of the map's lower-left corner, metres and radians."},
+      "OccupancyMap": {
+        "type": "object",
+        "description": "nav_msgs/OccupancyGrid: data row-major, row 0 at the bottom; p = value / 100, above occupied_thresh an obstacle, below free_thresh free, else (and -1) unknown.",
+        "required": ["width", "height", "resolution", "origin", "data"],
+        "additionalProperties": false,
+        "properties": {
+          "width": {"type": "integer", "minimum": 1}, "height": {"type": "integer", "minimum": 1},
+          "resolution": {"type": "number", "minimum": 0.0001, "maximum": 1000, "description": "Metres per pixel."},
+          "origin": {"$ref": "#/components/schemas/Origin"},
+          "data": {"type": "array", "items": {"type": "integer", "minimum": -1, "maximum": 100}},
+          "occupied_thresh": {"type": "number", "minimum": 0, "maximum": 1, "default": 0.65},
+          "free_thresh": {"type": "number", "minimum": 0, "maximum": 1, "default": 0.25}
+        }
+      },
+      "ImageMap": {
+        "type": "object",
+        "description": "A ROS map_server image (PGM P5 or P2, 8 or 16 bit, row 0 at the top) with its YAML fields, applied as nav2's map_server applies them (docs/maps.md).",
+        "required": ["pgm_base64", "resolution", "origin"],
+        "additionalProperties": false,
+        "properties": {
+          "pgm_base64": {"type": "string", "contentEncoding": "base64", "contentMediaType": "image/x-portable-graymap"},
+          "resolution": {"type": "number", "minimum": 0.0001, "maximum": 1000, "description": "Metres per pixel."},
+          "origin": {"$ref": "#/components/schemas/Origin"},
+          "negate": {"oneOf": [{"type": "integer", "enum": [0, 1]}, {"type": "boolean"}], "default": 0},
+          "occupied_thresh": {"type": "number", "minimum": 0, "maximum": 1, "default": 0.65},
+          "free_thresh": {"type": "number", "minimum": 0, "maximum": 1, "default": 0.25},
+          "mode": {"type": "string", "enum": ["trinary", "scale", "raw"], "default": "trinary"}
+        }
+      },
+      "WorldMap": {
+        "type": "object",
+        "description": "A map in metres, resampled to square coverage cells: a cell is free only when every pixel under it is free; cells past the map's edge are blocked.",
+        "additionalProperties": false,
+        "oneOf": [{"required": ["occupancy"]}, {"required": ["image"]}],
+        "properties": {
+          "occupancy": {"$ref": "#/components/schemas/OccupancyMap"},
+          "image": {"$ref": "#/components/schemas/ImageMap"},
+          "coverage_cell_m": {"type": "number", "minimum": 0.0001, "maximum": 1000, "description": "Side of a coverage cell; the map's resolution by default."},
+          "unknown_is": {"type": "string", "enum": ["obstacle", "free"], "default": "obstacle"},
+          "frame_id": {"type": "string", "pattern": "^[A-Za-z0-9_./:-]{1,100}$", "default": "map"}
+        }
+      },
+      "RobotRequest": {
+        "type": "object",
+        "required": ["id"],
+        "additionalProperties": false,
+        "description": "Exactly one of start and position; position, speed_m_per_s and turn_time_s only with a map in world units.",
+        "properties": {
+          "id": {"type": "string", "minLength": 1, "maxLength": 100},
+          "start": {"$ref": "#/components/schemas/Cell"},
+          "position": {"type": "object", "required": ["x", "y"], "additionalProperties": false,
+                       "properties": {"x": {"type": "number"}, "y": {"type": "number"}}, "description": "Metres in the map frame, snapped to its coverage cell."},
+          "speed": {"type": "number", "exclusiveMinimum": 0, "description": "Cells per unit time; only ratios matter."},
+          "speed_m_per_s": {"type": "number", "exclusiveMinimum": 0, "maximum": 100},
+          "turn_time_s": {"type": "number", "minimum": 0, "maximum": 86400, "default": 0}
+        }
+      },
       "PlanRequest": {
         "type": "object",
         "required": ["map", "robots"],
         "properties": {
-          "map": {"type": "object", "description": "{rows, cols, cells} or {occupancy|image, coverage_cell_m} (DESIGN.md)."},
-          "robots": {"type": "array", "items": {"type": "object", "required": ["id"], "properties": {
-            "id": {"type": "string"}, "start": {"$ref": "#/components/schemas/Cell"}, "position": {"type": "object"}, "speed_m_per_s": {"type": "number"}}}},
+          "map": {"oneOf": [{"$ref": "#/components/schemas/CellsMap"}, {"$ref": "#/components/schemas/WorldMap"}]},
+          "robots": {"type": "array", "items": {"$ref": "#/components/schemas/RobotRequest"}},
           "options": {"type": "object", "properties": {
             "partitioner": {"type": "string", "enum": ["rpep", "darp", "voronoi"]},
             "k1": {"type": "number"}, "k2": {"type": "number"}, "supplemental_paths": {"type": "integer"},
