@@ -12,6 +12,7 @@ int http_status(ErrorCode code) {
     case ErrorCode::kMalformedJson:
     case ErrorCode::kBadRequest: return 400;
     case ErrorCode::kNotFound: return 404;
+    case ErrorCode::kConflict: return 409;
     case ErrorCode::kMethodNotAllowed: return 405;
     case ErrorCode::kLengthRequired: return 411;
     case ErrorCode::kBodyTooLarge: return 413;
@@ -30,6 +31,7 @@ std::string_view title(ErrorCode code) {
     case ErrorCode::kMalformedJson: return "Malformed JSON";
     case ErrorCode::kBadRequest: return "Bad request";
     case ErrorCode::kNotFound: return "Not found";
+    case ErrorCode::kConflict: return "Conflict";
     case ErrorCode::kMethodNotAllowed: return "Method not allowed";
     case ErrorCode::kLengthRequired: return "Length required";
     case ErrorCode::kBodyTooLarge: return "Request body too large";
@@ -48,6 +50,7 @@ std::string_view slug(ErrorCode code) {
     case ErrorCode::kMalformedJson: return "malformed-json";
     case ErrorCode::kBadRequest: return "bad-request";
     case ErrorCode::kNotFound: return "not-found";
+    case ErrorCode::kConflict: return "conflict";
     case ErrorCode::kMethodNotAllowed: return "method-not-allowed";
     case ErrorCode::kLengthRequired: return "length-required";
     case ErrorCode::kBodyTooLarge: return "body-too-large";

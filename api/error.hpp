@@ -16,6 +16,7 @@ enum class ErrorCode {
   kMalformedJson,         // 400
   kBadRequest,            // 400 (a malformed HTTP request: header, framing)
   kNotFound,              // 404
+  kConflict,              // 409 (the resource is not in a state that allows it)
   kMethodNotAllowed,      // 405
   kLengthRequired,        // 411
   kBodyTooLarge,          // 413

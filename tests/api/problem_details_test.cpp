@@ -14,6 +14,7 @@ constexpr ErrorCode kEveryCode[] = {
     ErrorCode::kMalformedJson,
     ErrorCode::kBadRequest,
     ErrorCode::kNotFound,
+    ErrorCode::kConflict,
     ErrorCode::kMethodNotAllowed,
     ErrorCode::kLengthRequired,
     ErrorCode::kBodyTooLarge,
@@ -52,6 +53,7 @@ TEST(ProblemDetails, GivesEachCodeItsOwnSlugAndTheDocumentedStatus) {
     EXPECT_FALSE(title(code).empty());
   }
   EXPECT_EQ(http_status(ErrorCode::kMalformedJson), 400);
+  EXPECT_EQ(http_status(ErrorCode::kConflict), 409);
   EXPECT_EQ(http_status(ErrorCode::kBodyTooLarge), 413);
   EXPECT_EQ(http_status(ErrorCode::kUnsupportedMediaType), 415);
   EXPECT_EQ(http_status(ErrorCode::kInvalidRequest), 422);

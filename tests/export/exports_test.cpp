@@ -1,0 +1,442 @@
+// Each fleet export checked against its format's fields, on every test map
+// and a rotated frame; plus the query parameters and broken documents.
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+#include "api/export/export.hpp"
+#include "export_support.hpp"
+#include "geometry_checks.hpp"
+
+namespace gridsweep::api::testing {
+namespace {
+
+using nlohmann::json;
+
+constexpr double kMaxTheta = 3.14159265359;  // VDA 5050 2.0 nodePosition.theta
+
+json rendered_json(const json& response, ExportFormat format, std::optional<int> max_nodes = std::nullopt) {
+  auto rendered = render_export(response, {format, max_nodes});
+  if (auto* problem = std::get_if<ProblemDetails>(&rendered)) {
+    ADD_FAILURE() << to_json(*problem).dump();
+    return json();
+  }
+  return json::parse(std::get<Export>(rendered).body);
+}
+
+// Responses on every test map, in a frame shifted and turned by 30 degrees.
+std::vector<json> sample_responses() {
+  std::vector<json> responses;
+  unsigned seed = 1;
+  for (const auto ascii : test_maps()) {
+    for (int robots : {1, 3}) {
+      const auto request = world_request(ascii, seeded_robots(ascii, robots, seed++), 0.35,
+                                         {-4.0, 2.5, std::numbers::pi / 6}, "hall");
+      responses.push_back(planned(request, "plan" + std::to_string(seed)));
+    }
+  }
+  return responses;
+}
+
+const std::vector<json>& responses() {
+  static const std::vector<json> all = sample_responses();
+  return all;
+}
+
+// A member by value: a range-for over a member of a temporary would read
+// it after the temporary is gone.
+json member(const json& document, const char* key) { return document.at(key); }
+
+double yaw_between(const json& from, const json& to) {
+  return std::atan2(to[1].get<double>() - from[1].get<double>(), to[0].get<double>() - from[0].get<double>());
+}
+
+double angle_gap(double a, double b) { return std::abs(std::remainder(a - b, 2 * std::numbers::pi)); }
+
+// ---- VDA 5050 ------------------------------------------------------------
+
+void expect_order_fields(const json& order) {
+  for (const char* key : {"headerId", "timestamp", "version", "manufacturer", "serialNumber", "orderId",
+                          "orderUpdateId", "nodes", "edges"}) {
+    EXPECT_TRUE(order.contains(key)) << key;
+  }
+  EXPECT_TRUE(order["headerId"].is_number_integer());
+  EXPECT_TRUE(order["timestamp"].is_string());
+  EXPECT_EQ(order["version"], "2.0.0");
+  EXPECT_TRUE(order["manufacturer"].is_string());
+  EXPECT_EQ(order["orderUpdateId"], 0);
+  for (const auto& node : order["nodes"]) {
+    for (const char* key : {"nodeId", "sequenceId", "released", "actions", "nodePosition"})
+      EXPECT_TRUE(node.contains(key)) << key;
+    EXPECT_TRUE(node["actions"].is_array());
+    for (const char* key : {"x", "y", "theta", "mapId"}) EXPECT_TRUE(node["nodePosition"].contains(key)) << key;
+  }
+  for (const auto& edge : order["edges"]) {
+    for (const char* key : {"edgeId", "sequenceId", "released", "startNodeId", "endNodeId", "actions"})
+      EXPECT_TRUE(edge.contains(key)) << key;
+  }
+}
+
+TEST(Vda5050, OneOrderARobotWithEveryRequiredField) {
+  for (const json& response : responses()) {
+    const json orders = rendered_json(response, ExportFormat::kVda5050)["orders"];
+    ASSERT_EQ(orders.size(), response["robots"].size());
+    for (std::size_t r = 0; r < orders.size(); ++r) {
+      const json& robot = response["robots"][r];
+      expect_order_fields(orders[r]);
+      EXPECT_EQ(orders[r]["serialNumber"], robot["id"]);
+      EXPECT_EQ(orders[r]["orderId"], response["id"].get<std::string>() + ":" + robot["id"].get<std::string>());
+    }
+  }
+}
+
+TEST(Vda5050, NodesAreTheWaypointsWithTheHeadingOfTheirLeavingEdge) {
+  for (const json& response : responses()) {
+    const json orders = rendered_json(response, ExportFormat::kVda5050)["orders"];
+    for (std::size_t r = 0; r < orders.size(); ++r) {
+      const json& waypoints = response["robots"][r]["waypoints"];
+      const json& nodes = orders[r]["nodes"];
+      ASSERT_EQ(nodes.size(), waypoints.size());
+      for (std::size_t i = 0; i < nodes.size(); ++i) {
+        const json& position = nodes[i]["nodePosition"];
+        EXPECT_EQ(position["x"], waypoints[i][0]);
+        EXPECT_EQ(position["y"], waypoints[i][1]);
+        EXPECT_EQ(position["mapId"], "hall");
+        const double theta = position["theta"].get<double>();
+        EXPECT_LE(std::abs(theta), kMaxTheta);
+        if (nodes.size() == 1) continue;
+        const std::size_t from = i + 1 < nodes.size() ? i : i - 1;
+        EXPECT_LT(angle_gap(theta, yaw_between(waypoints[from], waypoints[from + 1])), 1e-5)
+            << "robot " << r << " node " << i;
+      }
+    }
+  }
+}
+
+TEST(Vda5050, SequenceIdsAlternateNodeEdgeAndEdgesJoinTheirNeighbours) {
+  for (const json& response : responses()) {
+    for (const json& order : member(rendered_json(response, ExportFormat::kVda5050), "orders")) {
+      const json& nodes = order["nodes"];
+      const json& edges = order["edges"];
+      ASSERT_EQ(edges.size() + 1, nodes.size());
+      for (std::size_t i = 0; i < nodes.size(); ++i) EXPECT_EQ(nodes[i]["sequenceId"], 2 * i);
+      for (std::size_t i = 0; i < edges.size(); ++i) {
+        EXPECT_EQ(edges[i]["sequenceId"], 2 * i + 1);
+        EXPECT_EQ(edges[i]["startNodeId"], nodes[i]["nodeId"]);
+        EXPECT_EQ(edges[i]["endNodeId"], nodes[i + 1]["nodeId"]);
+        const double dx = nodes[i + 1]["nodePosition"]["x"].get<double>() - nodes[i]["nodePosition"]["x"].get<double>();
+        const double dy = nodes[i + 1]["nodePosition"]["y"].get<double>() - nodes[i]["nodePosition"]["y"].get<double>();
+        EXPECT_NEAR(edges[i]["length"].get<double>(), std::hypot(dx, dy), 1e-5);
+      }
+      std::set<std::string> ids;
+      for (const auto& node : nodes) EXPECT_TRUE(ids.insert(node["nodeId"]).second) << node["nodeId"];
+      for (const auto& edge : edges) EXPECT_TRUE(ids.insert(edge["edgeId"]).second) << edge["edgeId"];
+    }
+  }
+}
+
+TEST(Vda5050, ReleasesEverythingWithoutMaxNodes) {
+  for (const json& response : responses()) {
+    for (const json& order : member(rendered_json(response, ExportFormat::kVda5050), "orders")) {
+      for (const auto& node : order["nodes"]) EXPECT_EQ(node["released"], true);
+      for (const auto& edge : order["edges"]) EXPECT_EQ(edge["released"], true);
+    }
+  }
+}
+
+TEST(Vda5050, MaxNodesSplitsEachOrderIntoBaseAndHorizon) {
+  for (const json& response : responses()) {
+    for (int max_nodes : {1, 2, 3, 5, 1000}) {
+      for (const json& order : member(rendered_json(response, ExportFormat::kVda5050, max_nodes), "orders")) {
+        const json& nodes = order["nodes"];
+        const std::size_t base = std::min(nodes.size(), static_cast<std::size_t>(max_nodes));
+        for (std::size_t i = 0; i < nodes.size(); ++i) EXPECT_EQ(nodes[i]["released"], i < base) << i;
+        // An edge is in the base only when both its nodes are.
+        for (std::size_t i = 0; i < order["edges"].size(); ++i)
+          EXPECT_EQ(order["edges"][i]["released"], i + 1 < base) << i;
+      }
+    }
+  }
+}
+
+// ---- nav_msgs/Path -------------------------------------------------------
+
+TEST(NavPath, PosesAreTheWaypointsWithUnitQuaternionsOfTheirHeading) {
+  for (const json& response : responses()) {
+    const json paths = rendered_json(response, ExportFormat::kNavPath)["paths"];
+    ASSERT_EQ(paths.size(), response["robots"].size());
+    for (std::size_t r = 0; r < paths.size(); ++r) {
+      const json& waypoints = response["robots"][r]["waypoints"];
+      EXPECT_EQ(paths[r]["robot_id"], response["robots"][r]["id"]);
+      const json& path = paths[r]["path"];
+      EXPECT_EQ(path["header"]["frame_id"], "hall");
+      ASSERT_EQ(path["poses"].size(), waypoints.size());
+      for (std::size_t i = 0; i < waypoints.size(); ++i) {
+        const json& pose = path["poses"][i];
+        EXPECT_EQ(pose["header"]["frame_id"], "hall");
+        EXPECT_EQ(pose["pose"]["position"]["x"], waypoints[i][0]);
+        EXPECT_EQ(pose["pose"]["position"]["y"], waypoints[i][1]);
+        EXPECT_EQ(pose["pose"]["position"]["z"], 0.0);
+        const json& q = pose["pose"]["orientation"];
+        const double x = q["x"].get<double>(), y = q["y"].get<double>();
+        const double z = q["z"].get<double>(), w = q["w"].get<double>();
+        EXPECT_NEAR(x * x + y * y + z * z + w * w, 1.0, 1e-8);
+        EXPECT_EQ(x, 0.0);
+        EXPECT_EQ(y, 0.0);
+        if (waypoints.size() == 1) continue;
+        const std::size_t from = i + 1 < waypoints.size() ? i : i - 1;
+        EXPECT_LT(angle_gap(2.0 * std::atan2(z, w), yaw_between(waypoints[from], waypoints[from + 1])), 1e-5);
+      }
+    }
+  }
+}
+
+// ---- GeoJSON -------------------------------------------------------------
+
+TEST(GeoJson, SubAreasCoverExactlyTheirCells) {
+  for (const json& response : responses()) {
+    const json collection = rendered_json(response, ExportFormat::kGeoJson);
+    EXPECT_EQ(collection["type"], "FeatureCollection");
+    EXPECT_EQ(collection["map_frame"]["frame_id"], "hall");
+    const json& frame_json = response["map_frame"];
+    const MapFrame frame{frame_json["coverage_cell_m"].get<double>(),
+                         {frame_json["origin"][0].get<double>(), frame_json["origin"][1].get<double>(),
+                          frame_json["origin"][2].get<double>()},
+                         frame_json["rows"].get<int>(),
+                         frame_json["cols"].get<int>()};
+    std::vector<std::vector<Polygon2D>> areas;
+    for (const auto& feature : collection["features"]) {
+      if (feature["properties"]["kind"] != "sub_area") continue;
+      EXPECT_EQ(feature["geometry"]["type"], "MultiPolygon");
+      EXPECT_EQ(feature["properties"]["robot_index"], areas.size());
+      EXPECT_EQ(feature["properties"]["robot_id"], response["robots"][areas.size()]["id"]);
+      areas.push_back(polygons_of(feature["geometry"]["coordinates"]));
+      EXPECT_TRUE(well_formed(areas.back()));
+    }
+    ASSERT_EQ(areas.size(), response["robots"].size());
+    const double cell_area = frame.cell_m * frame.cell_m;
+    for (std::size_t r = 0; r < areas.size(); ++r) {
+      EXPECT_NEAR(polygons_area(areas[r]), response["robots"][r]["area_cells"].get<int>() * cell_area, 1e-4);
+    }
+    for (int row = 0; row < frame.rows; ++row) {
+      for (int col = 0; col < frame.cols; ++col) {
+        const int owner = response["assignment"][row][col].get<int>();
+        const Point2D centre = cell_centre(frame, {row, col});
+        for (std::size_t r = 0; r < areas.size(); ++r) {
+          EXPECT_EQ(covering_count(areas[r], centre), owner == static_cast<int>(r) ? 1 : 0)
+              << "cell [" << row << ", " << col << "] and robot " << r;
+        }
+      }
+    }
+  }
+}
+
+TEST(GeoJson, PathsAreLineStringsThroughTheWaypoints) {
+  for (const json& response : responses()) {
+    std::size_t r = 0;
+    for (const auto& feature : member(rendered_json(response, ExportFormat::kGeoJson), "features")) {
+      if (feature["properties"]["kind"] != "path") continue;
+      const json& robot = response["robots"][r];
+      EXPECT_EQ(feature["properties"]["robot_id"], robot["id"]);
+      EXPECT_EQ(feature["properties"]["robot_index"], r);
+      EXPECT_EQ(feature["geometry"]["type"], "LineString");
+      const json& coordinates = feature["geometry"]["coordinates"];
+      EXPECT_GE(coordinates.size(), 2u);
+      if (robot["waypoints"].size() > 1) {
+        EXPECT_EQ(coordinates, robot["waypoints"]);
+      }
+      ++r;
+    }
+    EXPECT_EQ(r, response["robots"].size());
+  }
+}
+
+// ---- CSV -----------------------------------------------------------------
+
+// RFC 4180 fields of one line; enough for what the export writes.
+std::vector<std::string> csv_fields(const std::string& line) {
+  std::vector<std::string> fields(1);
+  bool quoted = false;
+  for (std::size_t i = 0; i < line.size(); ++i) {
+    const char ch = line[i];
+    if (quoted && ch == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+      fields.back() += '"';
+      ++i;
+    } else if (ch == '"') {
+      quoted = !quoted;
+    } else if (ch == ',' && !quoted) {
+      fields.emplace_back();
+    } else {
+      fields.back() += ch;
+    }
+  }
+  return fields;
+}
+
+TEST(Csv, ParsesBackToTheWaypoints) {
+  for (json response : responses()) {
+    response["robots"][0]["id"] = "left, \"north\" wing";
+    auto rendered = render_export(response, {ExportFormat::kCsv, std::nullopt});
+    ASSERT_TRUE(std::holds_alternative<Export>(rendered));
+    EXPECT_EQ(std::get<Export>(rendered).content_type.rfind("text/csv", 0), 0u);
+    std::istringstream lines(std::get<Export>(rendered).body);
+    std::string line;
+    ASSERT_TRUE(std::getline(lines, line));
+    EXPECT_EQ(line, "robot,seq,x,y");
+    std::size_t r = 0;
+    std::size_t seq = 0;
+    while (std::getline(lines, line)) {
+      const auto fields = csv_fields(line);
+      ASSERT_EQ(fields.size(), 4u) << line;
+      while (r < response["robots"].size() && seq == response["robots"][r]["waypoints"].size()) {
+        ++r;
+        seq = 0;
+      }
+      ASSERT_LT(r, response["robots"].size()) << "more rows than waypoints";
+      const json& robot = response["robots"][r];
+      EXPECT_EQ(fields[0], robot["id"].get<std::string>());
+      EXPECT_EQ(fields[1], std::to_string(seq));
+      EXPECT_EQ(std::stod(fields[2]), robot["waypoints"][seq][0].get<double>());
+      EXPECT_EQ(std::stod(fields[3]), robot["waypoints"][seq][1].get<double>());
+      ++seq;
+    }
+    EXPECT_EQ(r + 1, response["robots"].size());
+    EXPECT_EQ(seq, response["robots"][r]["waypoints"].size());
+  }
+}
+
+// ---- a cells map: the unit frame ----------------------------------------
+
+TEST(UnitFrame, PlacesCellsOfACellsMapAtTheirCentresInOneMetreCells) {
+  PlanRequest request = world_request(test_maps()[1], {{"a", {0, 0}}, {"b", {5, 9}}}, 1.0, {});
+  request.frame.reset();
+  const json response = planned(request);
+  ASSERT_FALSE(response.contains("map_frame"));
+  const json orders = rendered_json(response, ExportFormat::kVda5050)["orders"];
+  const int rows = static_cast<int>(response["assignment"].size());
+  for (std::size_t r = 0; r < orders.size(); ++r) {
+    const std::vector<Cell> path = cells_of(response["robots"][r]["path"]);
+    const json& first = orders[r]["nodes"][0]["nodePosition"];
+    EXPECT_EQ(first["x"], path.front().col + 0.5);
+    EXPECT_EQ(first["y"], rows - path.front().row - 0.5);
+    EXPECT_EQ(first["mapId"], "map");
+    EXPECT_EQ(orders[r]["orderId"], response["robots"][r]["id"]) << "no plan id: the robot id alone";
+  }
+  const json collection = rendered_json(response, ExportFormat::kGeoJson);
+  EXPECT_EQ(collection["map_frame"]["coverage_cell_m"], 1.0);
+  EXPECT_EQ(collection["map_frame"]["origin"], json::array({0.0, 0.0, 0.0}));
+}
+
+TEST(UnitFrame, LoneCellRobotGetsOneNodeFacingTheMapAxis) {
+  const auto request = world_request("..#\n###\n", {{"a", {0, 0}}, {"b", {0, 1}}}, 2.0, {0.0, 0.0, 0.3});
+  const json response = planned(request);
+  for (const json& order : member(rendered_json(response, ExportFormat::kVda5050), "orders")) {
+    ASSERT_EQ(order["nodes"].size(), 1u);
+    EXPECT_TRUE(order["edges"].empty());
+    EXPECT_NEAR(order["nodes"][0]["nodePosition"]["theta"].get<double>(), 0.3, 1e-9);
+  }
+  for (const auto& feature : member(rendered_json(response, ExportFormat::kGeoJson), "features")) {
+    if (feature["geometry"]["type"] == "LineString") {
+      EXPECT_EQ(feature["geometry"]["coordinates"].size(), 2u);
+    }
+  }
+}
+
+// ---- the query and broken documents -------------------------------------
+
+FieldError query_fault(const std::optional<std::string>& format, const std::optional<std::string>& max_nodes) {
+  auto parsed = parse_export_query(format, max_nodes);
+  const auto* problem = std::get_if<ProblemDetails>(&parsed);
+  if (!problem) {
+    ADD_FAILURE() << "accepted";
+    return {};
+  }
+  EXPECT_EQ(problem->code, ErrorCode::kBadRequest);
+  EXPECT_EQ(problem->status(), 400);
+  EXPECT_EQ(problem->errors.size(), 1u);
+  return problem->errors.empty() ? FieldError{} : problem->errors.front();
+}
+
+TEST(ExportQuery, AcceptsEachFormatAndAMaxNodesForVda5050) {
+  for (const char* name : {"vda5050", "nav_path", "geojson", "csv"}) {
+    auto parsed = parse_export_query(std::string(name), std::nullopt);
+    ASSERT_TRUE(std::holds_alternative<ExportQuery>(parsed)) << name;
+    EXPECT_EQ(to_string(std::get<ExportQuery>(parsed).format), name);
+  }
+  auto parsed = parse_export_query(std::string("vda5050"), std::string("12"));
+  ASSERT_TRUE(std::holds_alternative<ExportQuery>(parsed));
+  EXPECT_EQ(std::get<ExportQuery>(parsed).max_nodes, 12);
+}
+
+TEST(ExportQuery, NeedsAFormat) {
+  const FieldError fault = query_fault(std::nullopt, std::nullopt);
+  EXPECT_EQ(fault.path, "/query/format");
+  EXPECT_EQ(fault.message, "is required: one of vda5050, nav_path, geojson, csv");
+}
+
+TEST(ExportQuery, NamesAnUnknownFormatPrintably) {
+  const FieldError fault = query_fault(std::string("xml\n\xff"), std::nullopt);
+  EXPECT_EQ(fault.path, "/query/format");
+  EXPECT_EQ(fault.message, "must be one of vda5050, nav_path, geojson, csv, got 'xml\?\?'");
+}
+
+TEST(ExportQuery, RefusesMaxNodesThatIsNotAPositiveInteger) {
+  for (const char* text : {"0", "-3", "abc", "2.5", "", "99999999999"}) {
+    const FieldError fault = query_fault(std::string("vda5050"), std::string(text));
+    EXPECT_EQ(fault.path, "/query/max_nodes") << text;
+    EXPECT_EQ(fault.message, "must be an integer in [1, 2147483647], got '" + std::string(text) + "'");
+  }
+}
+
+TEST(ExportQuery, RefusesMaxNodesForOtherFormats) {
+  const FieldError fault = query_fault(std::string("csv"), std::string("4"));
+  EXPECT_EQ(fault.path, "/query/max_nodes");
+  EXPECT_EQ(fault.message, "applies to format=vda5050 only");
+}
+
+FieldError document_fault(const json& document) {
+  auto rendered = render_export(document, {ExportFormat::kCsv, std::nullopt});
+  const auto* problem = std::get_if<ProblemDetails>(&rendered);
+  if (!problem || problem->errors.empty()) {
+    ADD_FAILURE() << "rendered";
+    return {};
+  }
+  EXPECT_EQ(problem->code, ErrorCode::kInvalidRequest);
+  return problem->errors.front();
+}
+
+TEST(ExportDocument, NamesWhereABrokenDocumentIsBroken) {
+  const json good = planned(world_request(test_maps()[0], {{"a", {0, 0}}, {"b", {3, 7}}}, 0.5, {}));
+  ASSERT_TRUE(std::holds_alternative<Export>(render_export(good, {ExportFormat::kCsv, std::nullopt})));
+  struct Case {
+    json::json_pointer where;
+    json value;
+    std::string path;
+    std::string message;
+  };
+  const std::vector<Case> cases = {
+      {json::json_pointer("/robots"), json::array(), "/robots", "must be a non-empty array"},
+      {json::json_pointer("/assignment/1"), json::array({0}), "/assignment/1", "must hold 8 cells"},
+      {json::json_pointer("/assignment/0/0"), 2, "/assignment/0/0", "must be -1 or a robot index below 2"},
+      {json::json_pointer("/map_frame/coverage_cell_m"), 0, "/map_frame/coverage_cell_m", "must be a number > 0"},
+      {json::json_pointer("/map_frame/origin"), json::array({1, 2}), "/map_frame/origin",
+       "must be [x, y, yaw], three numbers"},
+      {json::json_pointer("/map_frame/rows"), 5, "/map_frame/rows", "must be 4, as the assignment"},
+      {json::json_pointer("/robots/1/path/0"), json::array({9, 0}), "/robots/1/path/0",
+       "must lie inside the 4x8 map"},
+      {json::json_pointer("/robots/0/path/1"), json::array({3, 3}), "/robots/0/path/1",
+       "must be a 4-neighbour of the cell before it"},
+      {json::json_pointer("/id"), 7, "/id", "must be a string"},
+  };
+  for (const Case& broken : cases) {
+    json document = good;
+    document[broken.where] = broken.value;
+    const FieldError fault = document_fault(document);
+    EXPECT_EQ(fault.path, broken.path);
+    EXPECT_EQ(fault.message, broken.message) << broken.path;
+  }
+  EXPECT_EQ(document_fault(json::array()).path, "");
+}
+
+}  // namespace
+}  // namespace gridsweep::api::testing
