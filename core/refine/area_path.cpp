@@ -279,6 +279,17 @@ bool better(const PathCost& a, const PathCost& b) {
   return a.length < b.length;
 }
 
+bool better_within(const PathCost& a, const PathCost& b, double turns_within) {
+  constexpr double kEps = 1e-9;
+  if (turns_within > 0.0) {
+    const bool a_fits = a.time <= turns_within + kEps;
+    const bool b_fits = b.time <= turns_within + kEps;
+    if (a_fits != b_fits) return a_fits;
+    if (a_fits && a.turns != b.turns) return a.turns < b.turns;
+  }
+  return better(a, b);
+}
+
 std::vector<NamedPath> candidate_paths(const Grid& grid, const std::vector<int>& cells, int start) {
   std::vector<NamedPath> out;
   static const char* const kIstcNames[4] = {"istc-00", "istc-01", "istc-10", "istc-11"};
@@ -319,7 +330,7 @@ CoveragePath plan_area_path(const Grid& grid, const std::vector<int>& cells, int
     cut_revisits(local, area.grid.size());
     CoveragePath path = to_global(area, local);
     const PathCost cost = cost_of(path, turn_cost, speed);
-    if (best.cells.empty() || better(cost, best_cost)) {
+    if (best.cells.empty() || better_within(cost, best_cost, effort.turns_within)) {
       best = std::move(path);
       best_cost = cost;
       best_variant = variant;

@@ -42,7 +42,13 @@ struct PathVariant {
 struct PathEffort {
   PathVariant variant;
   bool walks = true;
+  /// When above 0, a path that finishes within this time wins by fewer
+  /// turns: robots that do not finish last can turn less for free.
+  double turns_within = 0.0;
 };
+
+/// better(), except that below `turns_within` (when above 0) turns come first.
+bool better_within(const PathCost& a, const PathCost& b, double turns_within);
 
 /// The best coverage path the refinement knows for one sub-area (grid
 /// indices of `grid`, connected, holding start), among cycle merging with

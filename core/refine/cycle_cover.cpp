@@ -1,6 +1,8 @@
 #include <algorithm>
 #include <array>
 #include <numeric>
+#include <queue>
+#include <tuple>
 
 #include "core/refine/local_area.hpp"
 
@@ -16,6 +18,7 @@ class CycleCover {
         rows_first_(rows_first),
         augment_(augment),
         succ_(static_cast<std::size_t>(grid_.size()), -1),
+        pred_(static_cast<std::size_t>(grid_.size()), -1),
         root_(static_cast<std::size_t>(grid_.size()), -1) {}
 
   /// The walk round the start's cycle one way, then the other.
@@ -47,11 +50,11 @@ class CycleCover {
     const int first = *ring.begin();
     const int* prev = nullptr;
     for (const int& c : ring) {
-      if (prev != nullptr) succ_[at(*prev)] = c;
+      if (prev != nullptr) link(*prev, c);
       root_[at(c)] = first;
       prev = &c;
     }
-    succ_[at(*prev)] = first;
+    link(*prev, first);
     members_[at(first)] = std::vector<int>(ring);
   }
 
@@ -170,12 +173,13 @@ class CycleCover {
     }
   }
 
+  void link(int from, int to) {
+    succ_[at(from)] = to;
+    pred_[at(to)] = from;
+  }
+
   void reverse(int root) {
-    const std::vector<int>& ring = members_[at(root)];
-    std::vector<std::pair<int, int>> links;
-    links.reserve(ring.size());
-    for (int x : ring) links.emplace_back(succ_[at(x)], x);
-    for (const auto& [from, to] : links) succ_[at(from)] = to;
+    for (int x : members_[at(root)]) std::swap(succ_[at(x)], pred_[at(x)]);
   }
 
   bool has_edge(int from, int to) const { return succ_[at(from)] == to; }
@@ -192,11 +196,11 @@ class CycleCover {
     const bool opposite = (has_edge(u, v) && has_edge(y, x)) || (has_edge(v, u) && has_edge(x, y));
     if (!opposite) reverse(members_[at(a)].size() < members_[at(b)].size() ? a : b);
     if (has_edge(u, v) && has_edge(y, x)) {
-      succ_[at(u)] = x;
-      succ_[at(y)] = v;
+      link(u, x);
+      link(y, v);
     } else {
-      succ_[at(v)] = y;
-      succ_[at(x)] = u;
+      link(v, y);
+      link(x, u);
     }
     if (members_[at(a)].size() < members_[at(b)].size()) std::swap(a, b);
     std::vector<int>& big = members_[at(a)];
@@ -207,28 +211,104 @@ class CycleCover {
     return true;
   }
 
-  /// side_by_side: join across vertical edges (cycles left and right of
-  /// each other), which makes runs along rows.
-  bool join_pass(bool side_by_side) {
-    bool any = false;
+  // ---- joining, fewest turns first ----------------------------------------
+  //
+  // Every join of two cycles costs the same length, but not the same turns:
+  // two strips joined at their ends lose as many corners as they gain, joined
+  // in the middle they gain four. So joins are made cheapest first (a greedy
+  // spanning tree over the cycles, weighted by the turns a join adds), each
+  // weight checked again when it is taken, since earlier joins change it.
+
+  bool edge_between(int a, int b) const { return has_edge(a, b) || has_edge(b, a); }
+  int other_neighbour(int c, int not_this) const {
+    return succ_[at(c)] == not_this ? pred_[at(c)] : succ_[at(c)];
+  }
+
+  /// Turns of the walk p -> c -> n, in DESIGN.md's units.
+  static int turn_at(int p, int c, int n) {
+    if (p == n) return 2;
+    const int in = c - p;
+    const int out = n - c;
+    if (in == out) return 0;
+    return in == -out ? 2 : 1;
+  }
+
+  /// The four cells of a join: edge u-v of one cycle faces edge x-y of
+  /// another (u next to x, v next to y). Side by side joins across
+  /// vertical edges, which makes runs along rows.
+  struct Join {
+    int u, v, x, y;
+  };
+  Join join_at(int window, bool side_by_side) const {
     const int cols = grid_.cols();
-    for (int r = 0; r + 1 < grid_.rows(); ++r) {
-      for (int c = 0; c + 1 < cols; ++c) {
-        if (!(inside(r, c) && inside(r, c + 1) && inside(r + 1, c) && inside(r + 1, c + 1))) continue;
-        const int tl = r * cols + c;
-        const bool joined = side_by_side ? try_join(tl, tl + cols, tl + 1, tl + 1 + cols)
-                                         : try_join(tl, tl + 1, tl + cols, tl + cols + 1);
-        any = any || joined;
-      }
+    return side_by_side ? Join{window, window + cols, window + 1, window + 1 + cols}
+                        : Join{window, window + 1, window + cols, window + cols + 1};
+  }
+  bool window_inside(int window) const {
+    const Cell c = grid_.cell(window);
+    return inside(c.row, c.col) && inside(c.row, c.col + 1) && inside(c.row + 1, c.col) &&
+           inside(c.row + 1, c.col + 1);
+  }
+  bool joinable(const Join& j) {
+    return edge_between(j.u, j.v) && edge_between(j.x, j.y) && find(j.u) != find(j.x);
+  }
+  /// Turns the join adds (negative when it removes corners).
+  int turn_delta(const Join& j) const {
+    const int au = other_neighbour(j.u, j.v);
+    const int av = other_neighbour(j.v, j.u);
+    const int bx = other_neighbour(j.x, j.y);
+    const int by = other_neighbour(j.y, j.x);
+    const int before =
+        turn_at(au, j.u, j.v) + turn_at(j.u, j.v, av) + turn_at(bx, j.x, j.y) + turn_at(j.x, j.y, by);
+    const int after =
+        turn_at(au, j.u, j.x) + turn_at(j.u, j.x, bx) + turn_at(av, j.v, j.y) + turn_at(j.v, j.y, by);
+    return after - before;
+  }
+
+  // (turns added, 1 when against the preferred direction, window, side by side)
+  using Candidate = std::tuple<int, int, int, bool>;
+  using Queue = std::priority_queue<Candidate, std::vector<Candidate>, std::greater<>>;
+
+  void offer(Queue& queue, int window, bool side_by_side) {
+    if (window < 0 || window >= grid_.size() || !window_inside(window)) return;
+    const Join j = join_at(window, side_by_side);
+    if (!joinable(j)) return;
+    queue.emplace(turn_delta(j), side_by_side == rows_first_ ? 0 : 1, window, side_by_side);
+  }
+
+  /// The windows that hold edge a-b, which a join has just made.
+  void offer_around(Queue& queue, int a, int b) {
+    const int cols = grid_.cols();
+    const int low = std::min(a, b);
+    const bool horizontal = std::max(a, b) - low == 1;
+    for (int window : {low, horizontal ? low - cols : low - 1}) {
+      if (window < 0) continue;
+      if (horizontal && grid_.cell(window).col != grid_.cell(low).col) continue;
+      if (!horizontal && grid_.cell(window).row != grid_.cell(low).row) continue;
+      offer(queue, window, true);
+      offer(queue, window, false);
     }
-    return any;
   }
 
   void merge_all() {
-    for (;;) {
-      const bool first = join_pass(rows_first_);
-      const bool second = join_pass(!rows_first_);
-      if (!first && !second) return;
+    Queue queue;
+    for (int window = 0; window < grid_.size(); ++window) {
+      offer(queue, window, true);
+      offer(queue, window, false);
+    }
+    while (!queue.empty()) {
+      const auto [delta, rank, window, side_by_side] = queue.top();
+      queue.pop();
+      const Join j = join_at(window, side_by_side);
+      if (!joinable(j)) continue;
+      const int now = turn_delta(j);
+      if (now > delta) {
+        queue.emplace(now, rank, window, side_by_side);
+        continue;
+      }
+      try_join(j.u, j.v, j.x, j.y);
+      offer_around(queue, j.u, j.x);
+      offer_around(queue, j.v, j.y);
     }
   }
 
@@ -295,6 +375,7 @@ class CycleCover {
   bool rows_first_;
   bool augment_;                           ///< pair single cells by augmenting paths too
   std::vector<int> succ_;                  ///< next cell on its cycle, -1 while on none
+  std::vector<int> pred_;                  ///< previous cell on its cycle
   std::vector<int> root_;                  ///< union-find parent of each cell's cycle
   std::vector<std::vector<int>> members_;  ///< cells of each cycle, at its root
   std::vector<char> done_;

@@ -14,6 +14,7 @@ namespace gridsweep {
 namespace {
 
 using refine_detail::better;
+using refine_detail::better_within;
 using refine_detail::cost_of;
 using refine_detail::PathCost;
 using refine_detail::PathEffort;
@@ -116,6 +117,7 @@ class Refiner {
     }
     State& best = squared.beats(given) && !squared.cost.empty() ? squared : given;
     improve_paths(best, PathEffort{{-1, -1, PathVariant::Kind::kAny}, true});
+    turn_less(best);
     stats_.end_objective = best.objective();
     Plan out = original;
     if (stats_.end_objective > stats_.start_objective + kEps) {  // cannot happen; belt and braces
@@ -179,6 +181,25 @@ class Refiner {
         s.paths[static_cast<std::size_t>(r)] = std::move(path);
         s.cost[static_cast<std::size_t>(r)] = cost;
         ++stats_.accepted;
+      }
+    }
+  }
+
+  /// The makespan is set by the robot that finishes last; every other
+  /// robot takes the path that turns least among those that finish by then.
+  void turn_less(State& s) {
+    const double makespan = s.objective();
+    for (int r = 0; r < robots(); ++r) {
+      if (out_of_budget()) return;
+      ++stats_.iterations;
+      const auto i = static_cast<std::size_t>(r);
+      PathEffort effort{{-1, -1, PathVariant::Kind::kAny}, true, makespan};
+      CoveragePath path = plan_area_path(grid_, s.cells[i], problem_.start_index(r), options_.turn_cost,
+                                         speed(r), effort, &s.variant[i]);
+      const PathCost cost = cost_of(path, options_.turn_cost, speed(r));
+      if (better_within(cost, s.cost[i], makespan)) {
+        s.paths[i] = std::move(path);
+        s.cost[i] = cost;
       }
     }
   }
