@@ -60,6 +60,26 @@ constexpr std::string_view kDocument = R"openapi({
         }
       }
     },
+    "/v1/plans/{id}/export": {
+      "parameters": [{"name": "id", "in": "path", "required": true, "schema": {"type": "string"}}],
+      "get": {
+        "summary": "A done plan in a fleet format, rendered from its stored result (docs/exports.md); a cells map is rendered in 1 m cells from [0, 0].",
+        "parameters": [
+          {"name": "format", "in": "query", "required": true, "schema": {"type": "string", "enum": ["vda5050", "nav_path", "geojson", "csv"]}},
+          {"name": "max_nodes", "in": "query", "required": false, "schema": {"type": "integer", "minimum": 1}, "description": "vda5050 only: the first N nodes of each order are its base (released), the rest its horizon."}
+        ],
+        "responses": {
+          "200": {"description": "The export, as a download (Content-Disposition: attachment; filename=\"ID-FORMAT.EXT\").",
+                  "headers": {"Content-Disposition": {"schema": {"type": "string"}}},
+                  "content": {"application/json": {"schema": {"type": "object"}, "description": "vda5050: {orders: [VDA 5050 2.0 order]}; nav_path: {paths: [{robot_id, path: nav_msgs/Path}]}"},
+                              "application/geo+json": {"schema": {"type": "object"}, "description": "A FeatureCollection in map-frame metres (not WGS 84)."},
+                              "text/csv": {"schema": {"type": "string"}, "description": "robot,seq,x,y"}}},
+          "400": {"$ref": "#/components/responses/Problem"},
+          "404": {"$ref": "#/components/responses/Problem"},
+          "409": {"$ref": "#/components/responses/Problem"}
+        }
+      }
+    },
     "/healthz": {
       "get": {"summary": "Liveness.", "responses": {"200": {"description": "Alive.", "content": {"application/json": {"schema": {"$ref": "#/components/schemas/Status"}}}}}}
     },
@@ -166,7 +186,9 @@ constexpr std::string_view kDocument = R"openapi({
         "required": ["id", "start", "area_cells", "path", "length", "turns"],
         "properties": {
           "id": {"type": "string"}, "start": {"$ref": "#/components/schemas/Cell"}, "area_cells": {"type": "integer"},
-          "path": {"type": "array", "items": {"$ref": "#/components/schemas/Cell"}}, "length": {"type": "integer"}, "turns": {"type": "integer"}
+          "path": {"type": "array", "items": {"$ref": "#/components/schemas/Cell"}}, "length": {"type": "integer"}, "turns": {"type": "integer"},
+          "waypoints": {"type": "array", "items": {"type": "array", "items": {"type": "number"}}, "description": "World-unit maps: [x, y] metres, cell centres where the path turns."},
+          "path_length_m": {"type": "number"}, "estimated_duration_s": {"type": "number"}
         }
       },
       "RobotSummary": {
@@ -180,7 +202,8 @@ constexpr std::string_view kDocument = R"openapi({
         "properties": {
           "free_cells": {"type": "integer"}, "robots": {"type": "integer"}, "llp": {"type": "integer"}, "tpt": {"type": "integer"},
           "lower_bound": {"type": "integer"}, "llp_ratio": {"type": "number"}, "total_length": {"type": "integer"},
-          "partition_ms": {"type": "number"}, "path_ms": {"type": "number"}, "total_ms": {"type": "number"}
+          "partition_ms": {"type": "number"}, "path_ms": {"type": "number"}, "total_ms": {"type": "number"},
+          "makespan_m": {"type": "number"}, "lower_bound_m": {"type": "number"}, "area_m2": {"type": "number"}
         }
       },
       "Algorithm": {
@@ -196,8 +219,17 @@ constexpr std::string_view kDocument = R"openapi({
           "robots": {"type": "array", "items": {"$ref": "#/components/schemas/RobotPlan"}},
           "assignment": {"type": "array", "items": {"type": "array", "items": {"type": "integer"}}},
           "metrics": {"$ref": "#/components/schemas/PlanMetrics"},
-          "algorithm": {"$ref": "#/components/schemas/Algorithm"}
+          "algorithm": {"$ref": "#/components/schemas/Algorithm"},
+          "map_frame": {"$ref": "#/components/schemas/MapFrame"}
         }
+      },
+      "MapFrame": {
+        "type": "object",
+        "description": "World-unit maps only: where the coverage grid lies in the map frame (origin = pose of the lower-left corner).",
+        "required": ["frame_id", "coverage_cell_m", "origin", "rows", "cols"],
+        "properties": {"frame_id": {"type": "string"}, "coverage_cell_m": {"type": "number"},
+                       "origin": {"type": "array", "items": {"type": "number"}, "minItems": 3, "maxItems": 3},
+                       "rows": {"type": "integer"}, "cols": {"type": "integer"}}
       },
       "PlanResponse": {
         "allOf": [{"$ref": "#/components/schemas/PlanResult"}, {"type": "object", "required": ["id"], "properties": {"id": {"type": "string"}}}]

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "api/error.hpp"
+#include "api/export/export.hpp"
 #include "api/json_text.hpp"
 #include "api/request.hpp"
 #include "api/response.hpp"
@@ -21,10 +22,18 @@ namespace gridsweep::server {
 namespace {
 
 constexpr std::string_view kUsage =
-    "usage: gridsweep plan FILE|- [--pretty]\n"
+    "usage: gridsweep plan FILE|- [--pretty] [--format FORMAT] [--max-nodes N]\n"
     "\n"
     "Plans the request in FILE (- reads standard input) and prints the response\n"
     "JSON on standard output; --pretty indents it (a path one cell a line).\n"
+    "\n"
+    "--format json        the response (the default)\n"
+    "--format vda5050     VDA 5050 2.0 orders, one a robot (docs/exports.md)\n"
+    "--format nav_path    nav_msgs/Path poses, one path a robot\n"
+    "--format geojson     paths and sub-areas as GeoJSON in map-frame metres\n"
+    "--format csv         robot,seq,x,y: one row a waypoint\n"
+    "--max-nodes N        vda5050 only: release the first N nodes of each order\n"
+    "                     (the base) and send the rest as its horizon\n"
     "\n"
     "exit status:\n"
     "  0  planned; the response is on standard output\n"
@@ -36,14 +45,50 @@ constexpr std::string_view kUsage =
 struct PlanArgs {
   std::string file;
   bool pretty = false;
+  std::optional<api::ExportQuery> export_query;  ///< unset for --format json
 };
+
+constexpr std::string_view kFormats = "json, vda5050, nav_path, geojson, csv";
+
+bool usage_error(std::ostream& err, const std::string& message) {
+  err << "gridsweep plan: " << message << "\n" << kUsage;
+  return false;
+}
+
+// --format and --max-nodes together; the export query's own checks give
+// the messages, named by flag instead of query parameter.
+bool read_export_flags(const std::optional<std::string>& format, const std::optional<std::string>& max_nodes,
+                       PlanArgs& out, std::ostream& err) {
+  if (!format || *format == "json") {
+    return !max_nodes || usage_error(err, "--max-nodes applies to --format vda5050 only");
+  }
+  if (!api::export_format_from(*format)) {
+    return usage_error(err, "--format must be one of " + std::string(kFormats) + ", got '" + *format + "'");
+  }
+  auto query = api::parse_export_query(format, max_nodes);
+  if (const auto* problem = std::get_if<api::ProblemDetails>(&query)) {
+    const std::string message = problem->errors.empty() ? problem->detail : problem->errors.front().message;
+    return usage_error(err, "--max-nodes " + message);
+  }
+  out.export_query = std::get<api::ExportQuery>(query);
+  return true;
+}
 
 std::optional<PlanArgs> parse_args(const std::vector<std::string>& args, std::ostream& err) {
   PlanArgs out;
   bool have_file = false;
-  for (const std::string& arg : args) {
+  std::optional<std::string> format;
+  std::optional<std::string> max_nodes;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& arg = args[i];
     if (arg == "--pretty") {
       out.pretty = true;
+    } else if (arg == "--format" || arg == "--max-nodes") {
+      if (i + 1 == args.size()) {
+        usage_error(err, arg + " needs a value");
+        return std::nullopt;
+      }
+      (arg == "--format" ? format : max_nodes) = args[++i];
     } else if (arg != "-" && arg.starts_with("-")) {
       err << "gridsweep plan: unknown option " << arg << "\n" << kUsage;
       return std::nullopt;
@@ -59,6 +104,7 @@ std::optional<PlanArgs> parse_args(const std::vector<std::string>& args, std::os
     err << "gridsweep plan: FILE is required (- for standard input)\n" << kUsage;
     return std::nullopt;
   }
+  if (!read_export_flags(format, max_nodes, out, err)) return std::nullopt;
   return out;
 }
 
@@ -98,6 +144,7 @@ int exit_status(api::ErrorCode code) {
     case api::ErrorCode::kMalformedJson:
     case api::ErrorCode::kBadRequest:
     case api::ErrorCode::kNotFound:
+    case api::ErrorCode::kConflict:
     case api::ErrorCode::kMethodNotAllowed:
     case api::ErrorCode::kLengthRequired:
     case api::ErrorCode::kBodyTooLarge:
@@ -110,6 +157,24 @@ int exit_status(api::ErrorCode code) {
 int report(const api::ProblemDetails& problem, bool pretty, std::ostream& err) {
   err << as_text(api::to_json(problem), pretty);
   return exit_status(problem.code);
+}
+
+// The response, or its export. A plan of ours that cannot be exported is
+// a bug: an internal error.
+int print_result(const nlohmann::json& response, const PlanArgs& args, std::ostream& out, std::ostream& err) {
+  if (!args.export_query) {
+    out << as_text(response, args.pretty);
+    return kExitPlanned;
+  }
+  auto rendered = api::render_export(response, *args.export_query, args.pretty);
+  if (std::get_if<api::ProblemDetails>(&rendered)) {
+    return report(api::make_problem(api::ErrorCode::kInternal, "the plan could not be exported"), args.pretty,
+                  err);
+  }
+  const std::string& body = std::get<api::Export>(rendered).body;
+  out << body;
+  if (!body.ends_with('\n')) out << '\n';
+  return kExitPlanned;
 }
 
 }  // namespace
@@ -130,7 +195,8 @@ int run_plan(const std::vector<std::string>& args, std::istream& in, std::ostrea
   try {
     const Deadline deadline = Deadline::after(std::chrono::milliseconds(request.timeout_ms));
     const Plan plan = gridsweep::plan(request.problem, request.options, deadline);
-    out << as_text(api::plan_to_json(request, plan), plan_args->pretty);
+    const int status = print_result(api::plan_to_json(request, plan), *plan_args, out, err);
+    if (status != kExitPlanned) return status;
   } catch (...) {
     return report(api::problem_from_exception(std::current_exception()), plan_args->pretty, err);
   }

@@ -16,9 +16,10 @@ inline constexpr int kExitDeadline = 3;       ///< options.timeout_ms passed bef
 /// The usage text of `gridsweep plan`, exit statuses included.
 std::string_view plan_usage();
 
-/// `gridsweep plan FILE|- [--pretty]`: args are what follows "plan". Reads
-/// the request from FILE (or `in` for "-"), prints the response on `out`
-/// or a problem document on `err`, and returns the exit status.
+/// `gridsweep plan FILE|- [--pretty] [--format F] [--max-nodes N]`: args are
+/// what follows "plan". Reads the request from FILE (or `in` for "-"),
+/// prints the response (or its export) on `out` or a problem document on
+/// `err`, and returns the exit status.
 int run_plan(const std::vector<std::string>& args, std::istream& in, std::ostream& out, std::ostream& err);
 
 /// The same, with argv[0] naming the subcommand, for the dispatch table of

@@ -139,6 +139,7 @@ std::optional<api::ErrorCode> code_for_status(int status) {
   switch (status) {
     case 400: return ErrorCode::kBadRequest;
     case 404: return ErrorCode::kNotFound;
+    case 409: return ErrorCode::kConflict;
     case 405: return ErrorCode::kMethodNotAllowed;
     case 411: return ErrorCode::kLengthRequired;
     case 413: return ErrorCode::kBodyTooLarge;
@@ -166,7 +167,11 @@ std::string route_label(const std::string& path) {
     if (path == route) return route;
   }
   const std::string plans = "/v1/plans/";
-  if (path.rfind(plans, 0) == 0 && path.find('/', plans.size()) == std::string::npos) return "/v1/plans/{id}";
+  if (path.rfind(plans, 0) == 0) {
+    const std::size_t slash = path.find('/', plans.size());
+    if (slash == std::string::npos) return "/v1/plans/{id}";
+    if (slash > plans.size() && path.compare(slash, std::string::npos, "/export") == 0) return "/v1/plans/{id}/export";
+  }
   if (path.rfind("/v1/", 0) == 0) return "/v1/{unknown}";
   return "/{file}";
 }
@@ -274,6 +279,10 @@ void HttpService::install_routes() {
   server_.Get("/v1/plans", [this](const auto& req, auto& res) { list_plans(req, res); });
   server_.Get("/v1/plans/([^/]+)", [this](const auto& req, auto& res) { get_plan(req, res); });
   server_.Delete("/v1/plans/([^/]+)", [this](const auto& req, auto& res) { delete_plan(req, res); });
+  server_.Get("/v1/plans/([^/]+)/export", [this](const auto& req, auto& res) { export_plan(req, res); });
+  auto refuse_export = [](const auto&, auto& res) { method_not_allowed(res, "GET"); };
+  server_.Post("/v1/plans/([^/]+)/export", refuse_export).Put("/v1/plans/([^/]+)/export", refuse_export);
+  server_.Patch("/v1/plans/([^/]+)/export", refuse_export).Delete("/v1/plans/([^/]+)/export", refuse_export);
   for (auto* route : {"/v1/plans"}) {
     auto refuse = [](const auto&, auto& res) { method_not_allowed(res, "GET, POST"); };
     server_.Put(route, refuse).Patch(route, refuse).Delete(route, refuse);
@@ -330,6 +339,28 @@ void HttpService::list_plans(const httplib::Request& req, httplib::Response& res
 
 void HttpService::delete_plan(const httplib::Request& req, httplib::Response& res) {
   reply(res, plans_.remove(req.matches[1]));
+}
+
+void HttpService::export_plan(const httplib::Request& req, httplib::Response& res) {
+  for (const char* name : {"format", "max_nodes"}) {
+    if (req.get_param_value_count(name) > 1) {
+      return reply_problem(res, make_problem(ErrorCode::kBadRequest, "the export query is invalid",
+                                             {{std::string("/query/") + name, "must be given once"}}));
+    }
+  }
+  auto param = [&req](const char* name) -> std::optional<std::string> {
+    if (!req.has_param(name)) return std::nullopt;
+    return req.get_param_value(name);
+  };
+  auto query = api::parse_export_query(param("format"), param("max_nodes"));
+  if (const auto* problem = std::get_if<api::ProblemDetails>(&query)) return reply_problem(res, *problem);
+  ServiceAnswer answer = plans_.export_plan(req.matches[1], std::get<api::ExportQuery>(query));
+  if (answer.problem) return reply(res, std::move(answer));
+  // The file name is built from the stored id and our own format names,
+  // never from the client's text, so it needs no escaping.
+  res.set_header("Content-Disposition", "attachment; filename=\"" + answer.filename + "\"");
+  res.status = 200;
+  res.set_content(answer.body, answer.content_type);
 }
 
 void HttpService::get_readyz(const httplib::Request&, httplib::Response& res) {

@@ -46,6 +46,7 @@ class HttpService {
   void get_plan(const httplib::Request& req, httplib::Response& res);
   void list_plans(const httplib::Request& req, httplib::Response& res);
   void delete_plan(const httplib::Request& req, httplib::Response& res);
+  void export_plan(const httplib::Request& req, httplib::Response& res);
   void get_readyz(const httplib::Request& req, httplib::Response& res);
   void get_static(const httplib::Request& req, httplib::Response& res);
 

@@ -11,6 +11,7 @@
 #include <unordered_map>
 
 #include "api/error.hpp"
+#include "api/export/export.hpp"
 #include "api/request.hpp"
 #include "server/config.hpp"
 #include "server/metrics.hpp"
@@ -25,7 +26,9 @@ enum class Readiness { kStarting, kReady, kDraining };
 /// status, or a problem.
 struct ServiceAnswer {
   int status = 200;
-  std::string body;  ///< application/json, when no problem
+  std::string body;  ///< application/json unless content_type says otherwise, when no problem
+  std::string content_type = "application/json";
+  std::string filename;  ///< set for a download (an export)
   std::optional<api::ProblemDetails> problem;
   std::string plan_id;    ///< set when a plan was stored or accepted
   int retry_after_s = 0;  ///< > 0 with 503
@@ -47,6 +50,9 @@ class PlanService {
   ServiceAnswer find(const std::string& id);
   ServiceAnswer list(int limit);
   ServiceAnswer remove(const std::string& id);
+  /// A done plan rendered to a fleet format from its stored result; 404
+  /// for an unknown id, 409 while it is queued or running or when it failed.
+  ServiceAnswer export_plan(const std::string& id, const api::ExportQuery& query);
 
   /// Stops taking plans, lets in-flight work finish until `grace` ends, then
   /// cancels what still runs; unfinished async jobs stay queued in the store.

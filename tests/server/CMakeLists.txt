@@ -9,7 +9,8 @@ add_executable(server_tests
   routes_test.cpp
   load_test.cpp
   lifecycle_test.cpp
-  hardening_test.cpp)
+  hardening_test.cpp
+  exports_test.cpp)
 target_link_libraries(server_tests PRIVATE gridsweep_server GTest::gtest_main gridsweep_warnings)
 if(TARGET gridsweep)
   add_dependencies(server_tests gridsweep)

@@ -1,0 +1,207 @@
+// GET /v1/plans/{id}/export over real loopback HTTP: every format with its
+// media type and file name, rendered from the stored result alone, and the
+// 400, 404, 405 and 409 answers.
+#include <gtest/gtest.h>
+
+#include "api/export/export.hpp"
+#include "support.hpp"
+
+namespace gridsweep::server::testing {
+namespace {
+
+using nlohmann::json;
+
+// A 4 m x 3 m occupancy grid at 0.5 m with a pillar; robots in metres.
+std::string world_plan_body() {
+  std::vector<int> data(8 * 6, 0);
+  data[2 * 8 + 4] = 100;
+  json body = {{"map",
+                {{"occupancy",
+                  {{"width", 8}, {"height", 6}, {"resolution", 0.5}, {"origin", {1.0, -2.0, 0.0}}, {"data", data}}},
+                 {"frame_id", "dock"}}},
+               {"robots",
+                {{{"id", "a"}, {"position", {{"x", 1.25}, {"y", -1.75}}}, {"speed_m_per_s", 0.5}},
+                 {{"id", "b"}, {"position", {{"x", 4.75}, {"y", 0.75}}}, {"speed_m_per_s", 0.5}}}}};
+  return body.dump();
+}
+
+void expect_problem(const httplib::Result& answer, int status, const std::string& path = "") {
+  ASSERT_TRUE(answer) << "no answer";
+  EXPECT_EQ(answer->status, status) << answer->body;
+  EXPECT_EQ(answer->get_header_value("Content-Type"), "application/problem+json");
+  const json problem = json::parse(answer->body);
+  EXPECT_TRUE(schema_errors(problem, "Problem").empty()) << answer->body;
+  EXPECT_EQ(problem["status"], status);
+  if (!path.empty()) {
+    ASSERT_EQ(problem["errors"].size(), 1u) << answer->body;
+    EXPECT_EQ(problem["errors"][0]["path"], path);
+  }
+}
+
+class Exports : public ::testing::Test {
+ protected:
+  Exports() : server_(test_config(dir_.path())) {}
+
+  // Plans synchronously; the id of the stored plan.
+  std::string stored_plan(const std::string& body) {
+    auto answer = server_.client().Post("/v1/plans", body, "application/json");
+    if (!answer || answer->status != 200) {
+      ADD_FAILURE() << (answer ? answer->body : "no answer");
+      return "";
+    }
+    return json::parse(answer->body)["id"];
+  }
+
+  json stored_result(const std::string& id) {
+    return json::parse(server_.client().Get("/v1/plans/" + id)->body)["result"];
+  }
+
+  TempDir dir_;
+  TestServer server_;
+};
+
+TEST_F(Exports, EveryFormatComesWithItsMediaTypeAndFileName) {
+  const std::string id = stored_plan(world_plan_body());
+  ASSERT_FALSE(id.empty());
+  const json result = stored_result(id);
+  ASSERT_TRUE(result.contains("map_frame"));
+  struct Expected {
+    const char* format;
+    const char* content_type;
+    const char* extension;
+  };
+  for (const Expected& expected : {Expected{"vda5050", "application/json", "json"},
+                                   Expected{"nav_path", "application/json", "json"},
+                                   Expected{"geojson", "application/geo+json", "geojson"},
+                                   Expected{"csv", "text/csv; charset=utf-8; header=present", "csv"}}) {
+    auto answer = server_.client().Get("/v1/plans/" + id + "/export?format=" + expected.format);
+    ASSERT_TRUE(answer);
+    ASSERT_EQ(answer->status, 200) << answer->body;
+    EXPECT_EQ(answer->get_header_value("Content-Type"), expected.content_type);
+    EXPECT_EQ(answer->get_header_value("Content-Disposition"),
+              "attachment; filename=\"" + id + "-" + expected.format + "." + expected.extension + "\"");
+    // What the route serves is the renderer's output for the stored result.
+    auto rendered = api::render_export(result, {*api::export_format_from(expected.format), std::nullopt});
+    ASSERT_TRUE(std::holds_alternative<api::Export>(rendered));
+    EXPECT_EQ(answer->body, std::get<api::Export>(rendered).body) << expected.format;
+  }
+}
+
+TEST_F(Exports, Vda5050OrdersCarryThePlanIdAndTheMapFrame) {
+  const std::string id = stored_plan(world_plan_body());
+  auto answer = server_.client().Get("/v1/plans/" + id + "/export?format=vda5050&max_nodes=2");
+  ASSERT_TRUE(answer && answer->status == 200) << (answer ? answer->body : "");
+  const json orders = json::parse(answer->body)["orders"];
+  ASSERT_EQ(orders.size(), 2u);
+  EXPECT_EQ(orders[0]["orderId"], id + ":a");
+  for (const auto& order : orders) {
+    for (std::size_t i = 0; i < order["nodes"].size(); ++i) {
+      EXPECT_EQ(order["nodes"][i]["released"], i < 2);
+      EXPECT_EQ(order["nodes"][i]["nodePosition"]["mapId"], "dock");
+    }
+  }
+}
+
+TEST_F(Exports, ACellsPlanExportsInTheUnitFrame) {
+  const std::string id = stored_plan(small_plan_body());
+  auto answer = server_.client().Get("/v1/plans/" + id + "/export?format=csv");
+  ASSERT_TRUE(answer && answer->status == 200);
+  // small_plan_body: 6 rows, r1 starts at [0, 0]: x = 0.5, y = 6 - 0.5.
+  EXPECT_EQ(answer->body.rfind("robot,seq,x,y\nr1,0,0.5,5.5\n", 0), 0u) << answer->body;
+}
+
+TEST_F(Exports, AnUnknownPlanIs404) {
+  expect_problem(server_.client().Get("/v1/plans/nosuchplan/export?format=csv"), 404);
+}
+
+TEST_F(Exports, BadQueryParametersAre400WithTheirPath) {
+  const std::string id = stored_plan(small_plan_body());
+  auto client = server_.client();
+  const std::string base = "/v1/plans/" + id + "/export";
+  expect_problem(client.Get(base), 400, "/query/format");
+  expect_problem(client.Get(base + "?format=kml"), 400, "/query/format");
+  expect_problem(client.Get(base + "?format=csv&format=geojson"), 400, "/query/format");
+  expect_problem(client.Get(base + "?format=vda5050&max_nodes=0"), 400, "/query/max_nodes");
+  expect_problem(client.Get(base + "?format=geojson&max_nodes=3"), 400, "/query/max_nodes");
+}
+
+TEST_F(Exports, OnlyGetIsAllowed) {
+  const std::string id = stored_plan(small_plan_body());
+  auto answer = server_.client().Post("/v1/plans/" + id + "/export?format=csv", "", "application/json");
+  expect_problem(answer, 405);
+  EXPECT_EQ(answer->get_header_value("Allow"), "GET");
+}
+
+TEST(ExportsWhileBusy, APlanThatIsNotDoneIs409) {
+  TempDir dir;
+  ServerConfig config = test_config(dir.path());
+  config.workers = 1;
+  TestServer server(config);
+  auto client = server.client();
+  // The slow plan holds the only worker, so the small one stays queued.
+  auto slow = client.Post("/v1/plans", {{"Prefer", "respond-async"}}, large_plan_body(300, 2, 60'000),
+                          "application/json");
+  ASSERT_TRUE(slow && slow->status == 202);
+  auto queued = client.Post("/v1/plans", {{"Prefer", "respond-async"}}, small_plan_body(), "application/json");
+  ASSERT_TRUE(queued && queued->status == 202);
+  const std::string queued_id = json::parse(queued->body)["id"];
+  const std::string slow_id = json::parse(slow->body)["id"];
+  auto answer = client.Get("/v1/plans/" + queued_id + "/export?format=geojson");
+  expect_problem(answer, 409);
+  EXPECT_NE(json::parse(answer->body)["detail"].get<std::string>().find("is queued"), std::string::npos)
+      << answer->body;
+  client.Delete("/v1/plans/" + queued_id);
+  client.Delete("/v1/plans/" + slow_id);
+}
+
+TEST(ExportsOfFailures, AFailedPlanIs409) {
+  TempDir dir;
+  TestServer server(test_config(dir.path()));
+  auto client = server.client();
+  auto accepted =
+      client.Post("/v1/plans", {{"Prefer", "respond-async"}}, large_plan_body(300, 1, 1), "application/json");
+  ASSERT_TRUE(accepted && accepted->status == 202);
+  const std::string id = json::parse(accepted->body)["id"];
+  std::string status;
+  for (int i = 0; i < 3000 && status != "failed" && status != "done"; ++i) {
+    status = json::parse(client.Get("/v1/plans/" + id)->body)["status"];
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  ASSERT_EQ(status, "failed") << "a 1 ms budget on 90000 cells fails";
+  auto answer = client.Get("/v1/plans/" + id + "/export?format=csv");
+  expect_problem(answer, 409);
+  EXPECT_NE(json::parse(answer->body)["detail"].get<std::string>().find("is failed"), std::string::npos);
+}
+
+TEST_F(Exports, MetricsLabelTheExportRoute) {
+  const std::string id = stored_plan(small_plan_body());
+  auto client = server_.client();
+  ASSERT_TRUE(client.Get("/v1/plans/" + id + "/export?format=csv"));
+  const std::string needle =
+      "gridsweep_http_requests_total{method=\"GET\",route=\"/v1/plans/{id}/export\",status=\"200\"} 1";
+  std::string text;
+  // httplib counts a request just after its answer is sent.
+  for (int i = 0; i < 100 && text.find(needle) == std::string::npos; ++i) {
+    text = client.Get("/metrics")->body;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  EXPECT_NE(text.find(needle), std::string::npos) << text;
+}
+
+TEST(ExportRouteLabel, NamesTheExportRouteAndNothingElse) {
+  EXPECT_EQ(route_label("/v1/plans/abc/export"), "/v1/plans/{id}/export");
+  EXPECT_EQ(route_label("/v1/plans/abc"), "/v1/plans/{id}");
+  EXPECT_EQ(route_label("/v1/plans//export"), "/v1/{unknown}");
+  EXPECT_EQ(route_label("/v1/plans/abc/export/x"), "/v1/{unknown}");
+  EXPECT_EQ(route_label("/v1/plans/abc/exports"), "/v1/{unknown}");
+}
+
+TEST_F(Exports, OpenApiDocumentsTheRoute) {
+  const json document = json::parse(server_.client().Get("/openapi.json")->body);
+  const json& route = document["paths"]["/v1/plans/{id}/export"];
+  ASSERT_TRUE(route.contains("get")) << route.dump();
+  for (const char* status : {"200", "400", "404", "409"}) EXPECT_TRUE(route["get"]["responses"].contains(status));
+}
+
+}  // namespace
+}  // namespace gridsweep::server::testing
