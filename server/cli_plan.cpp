@@ -59,12 +59,11 @@ bool usage_error(std::ostream& err, const std::string& message) {
 // the messages, named by flag instead of query parameter.
 bool read_export_flags(const std::optional<std::string>& format, const std::optional<std::string>& max_nodes,
                        PlanArgs& out, std::ostream& err) {
-  if (!format || *format == "json") {
-    return !max_nodes || usage_error(err, "--max-nodes applies to --format vda5050 only");
-  }
-  if (!api::export_format_from(*format)) {
+  if (format && *format != "json" && !api::export_format_from(*format)) {
     return usage_error(err, "--format must be one of " + std::string(kFormats) + ", got '" + *format + "'");
   }
+  if (max_nodes && format != "vda5050") return usage_error(err, "--max-nodes applies to --format vda5050 only");
+  if (!format || *format == "json") return true;
   auto query = api::parse_export_query(format, max_nodes);
   if (const auto* problem = std::get_if<api::ProblemDetails>(&query)) {
     const std::string message = problem->errors.empty() ? problem->detail : problem->errors.front().message;

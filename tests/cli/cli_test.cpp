@@ -199,6 +199,77 @@ TEST_F(Cli, RefusesTwoFiles) {
   EXPECT_EQ(run.err.rfind("gridsweep plan: one FILE only\n", 0), 0u) << run.err;
 }
 
+// ---- gridsweep plan --format: the fleet exports ---------------------------
+
+TEST_F(Cli, PrintsEachExportOfAWorldUnitPlanAsItsGoldenFile) {
+  const fs::path request = kExamples / "warehouse-metres.request.json";
+  for (const char* format : {"vda5050", "nav_path"}) {
+    const Run run = gridsweep("plan --pretty --format " + std::string(format) + " " + quoted(request));
+    ASSERT_EQ(run.status, 0) << run.err;
+    EXPECT_EQ(run.err, "");
+    EXPECT_EQ(run.out, read_text(kExamples / "exports" / ("warehouse-metres." + std::string(format) + ".json")))
+        << format;
+  }
+  const Run geojson = gridsweep("plan --pretty --format geojson " + quoted(request));
+  EXPECT_EQ(geojson.out, read_text(kExamples / "exports" / "warehouse-metres.geojson"));
+  const Run csv = gridsweep("plan --format csv " + quoted(request));
+  EXPECT_EQ(csv.out, read_text(kExamples / "exports" / "warehouse-metres.csv"));
+  const Run split = gridsweep("plan --pretty --format vda5050 --max-nodes 3 " + quoted(request));
+  EXPECT_EQ(split.out, read_text(kExamples / "exports" / "warehouse-metres.vda5050.max_nodes_3.json"));
+}
+
+TEST_F(Cli, PrintsACompactExportOnOneLine) {
+  const Run run = gridsweep("plan --format vda5050 " + quoted(kExamples / "small.request.json"));
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_EQ(run.out.find('\n'), run.out.size() - 1);
+  EXPECT_EQ(json::parse(run.out), json::parse(read_text(kExamples / "exports" / "small.vda5050.json")));
+}
+
+TEST_F(Cli, FormatJsonIsTheResponse) {
+  const Run run = gridsweep("plan --format json " + quoted(kExamples / "small.request.json"));
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_EQ(blank_timings(json::parse(run.out)), json::parse(read_text(kExamples / "small.response.json")));
+}
+
+TEST_F(Cli, RefusesAnUnknownFormat) {
+  const Run run = gridsweep("plan --format kml " + quoted(kExamples / "small.request.json"));
+  EXPECT_EQ(run.status, 2);
+  EXPECT_EQ(run.out, "");
+  EXPECT_EQ(run.err.rfind("gridsweep plan: --format must be one of json, vda5050, nav_path, geojson, csv, "
+                          "got 'kml'\nusage:",
+                          0),
+            0u)
+      << run.err;
+}
+
+TEST_F(Cli, RefusesABadMaxNodes) {
+  const Run zero = gridsweep("plan --format vda5050 --max-nodes 0 " + quoted(kExamples / "small.request.json"));
+  EXPECT_EQ(zero.status, 2);
+  EXPECT_EQ(zero.err.rfind("gridsweep plan: --max-nodes must be an integer in [1, 2147483647], got '0'\n", 0), 0u)
+      << zero.err;
+  const Run other = gridsweep("plan --format csv --max-nodes 4 " + quoted(kExamples / "small.request.json"));
+  EXPECT_EQ(other.status, 2);
+  EXPECT_EQ(other.err.rfind("gridsweep plan: --max-nodes applies to --format vda5050 only\n", 0), 0u) << other.err;
+  const Run json_format = gridsweep("plan --max-nodes 4 " + quoted(kExamples / "small.request.json"));
+  EXPECT_EQ(json_format.status, 2);
+  EXPECT_EQ(json_format.err.rfind("gridsweep plan: --max-nodes applies to --format vda5050 only\n", 0), 0u)
+      << json_format.err;
+}
+
+TEST_F(Cli, RefusesAFormatFlagWithoutAValue) {
+  const Run run = gridsweep("plan " + quoted(kExamples / "small.request.json") + " --format");
+  EXPECT_EQ(run.status, 2);
+  EXPECT_EQ(run.err.rfind("gridsweep plan: --format needs a value\n", 0), 0u) << run.err;
+}
+
+TEST_F(Cli, HelpPlanListsTheFormats) {
+  const Run run = gridsweep("help plan");
+  for (const char* format : {"--format vda5050", "--format nav_path", "--format geojson", "--format csv",
+                             "--max-nodes N"}) {
+    EXPECT_NE(run.out.find(format), std::string::npos) << format;
+  }
+}
+
 // A 1 ms budget on a 90000-cell map: no planner finishes that in time, so
 // this checks the deadline path, not speed.
 TEST_F(Cli, ReportsAMissedDeadlineAsA504AndExits3) {
