@@ -210,6 +210,27 @@ TEST(MapServerPair, TheYamlTextNamesTheSameFields) {
   EXPECT_EQ(image["free_thresh"], 0.25);
 }
 
+TEST(MapServerPair, MapSaversUnknownGreyIsUnknownOnlyBelowItsFreeThreshold) {
+  // map_saver writes 254 free, 0 occupied and 205 unknown; 205 has
+  // occ = 50 / 255 = 0.19608, so it is unknown under free_thresh 0.196 (what
+  // ROS map_saver writes) and free under 0.25, as map_server reads it.
+  const Image image{3, 1, 255, {254, 205, 0}};
+  MapYaml yaml;
+  yaml.resolution = 1.0;
+  yaml.free_thresh = 0.196;
+  const json robots = {maps_testing::position_robot("r1", 0.5, 0.5)};
+  const auto strict = maps_testing::parse(
+      maps_testing::world_request({{"image", yaml.image_json(maps_testing::write_p5(image))}}, robots));
+  ASSERT_TRUE(std::holds_alternative<api::PlanRequest>(strict));
+  EXPECT_FALSE(std::get<api::PlanRequest>(strict).problem.grid().is_free(Cell{0, 1}));
+  yaml.free_thresh = 0.25;
+  const auto lenient = maps_testing::parse(
+      maps_testing::world_request({{"image", yaml.image_json(maps_testing::write_p5(image))}}, robots));
+  ASSERT_TRUE(std::holds_alternative<api::PlanRequest>(lenient));
+  EXPECT_TRUE(std::get<api::PlanRequest>(lenient).problem.grid().is_free(Cell{0, 1}));
+  EXPECT_FALSE(std::get<api::PlanRequest>(lenient).problem.grid().is_free(Cell{0, 2}));
+}
+
 TEST(MapServerPair, ImageRowZeroIsTheTopOfTheMap) {
   // A 1x3 image: black (occupied) on top, white (free) below.
   const Image image{1, 3, 255, {0, 254, 254}};
