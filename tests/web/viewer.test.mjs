@@ -29,11 +29,21 @@ const kChromiumArgs = [
 ];
 const kSkip = 77;
 // Chromium logs every non-2xx fetch as a console error; the tests that ask
-// for an error on purpose expect exactly that one line each.
+// for an error on purpose expect exactly their lines: a 422 for a robot on
+// an obstacle and one for a robot on a blocked coverage cell, a 404 for an
+// unknown plan, a 400 for a refused export.
 const kExpectedErrors = [
-  /Failed to load resource: the server responded with a status of 422/,
-  /Failed to load resource: the server responded with a status of 404/,
+  [/Failed to load resource: the server responded with a status of 422/, 2],
+  [/Failed to load resource: the server responded with a status of 404/, 1],
+  [/Failed to load resource: the server responded with a status of 400/, 1],
 ];
+// The media type each export is served as.
+const kExportTypes = {
+  vda5050: /^application\/json\b/,
+  nav_path: /^application\/json\b/,
+  geojson: /^application\/geo\+json\b/,
+  csv: /^text\/csv\b/,
+};
 
 function argument(name, fallback) {
   const index = process.argv.indexOf(`--${name}`);
@@ -216,6 +226,47 @@ function sample_cells(response, count, margin = 1) {
   });
 }
 
+// Clicks an export button; returns the HTTP exchange and the saved file.
+async function download_export(target, format) {
+  const [download, response] = await Promise.all([
+    target.waitForEvent('download'),
+    target.waitForResponse((r) => r.url().includes('/export?') && new URL(r.url()).searchParams.get('format') === format),
+    target.click(`.export-button[data-format="${format}"]`),
+  ]);
+  const text = fs.readFileSync(await download.path(), 'utf8');
+  return { download, status: response.status(), headers: response.headers(), text };
+}
+
+// Every format downloads with the server's media type and file name, and
+// holds what its format promises for this plan's robots.
+async function check_exports(target, plan) {
+  for (const [format, type] of Object.entries(kExportTypes)) {
+    const exchange = await download_export(target, format);
+    assert.equal(exchange.status, 200, `${format}: ${exchange.text}`);
+    assert.match(exchange.headers['content-type'], type, `${format} is served as its media type`);
+    assert.ok(exchange.text.length > 0, `${format} has content`);
+    const named = /filename="?([^";]+)"?/.exec(exchange.headers['content-disposition'] ?? '');
+    if (named) assert.equal(exchange.download.suggestedFilename(), named[1], `${format} is saved under the server's name`);
+    const robots = plan.robots.map((robot) => String(robot.id));
+    if (format === 'csv') {
+      const lines = exchange.text.trim().split(/\r?\n/);
+      assert.match(lines[0], /robot.*seq.*x.*y/, 'the CSV has its header');
+      const named_robots = new Set(lines.slice(1).map((line) => line.split(',')[0]));
+      assert.deepEqual([...named_robots].sort(), [...robots].sort(), 'the CSV has rows of every robot');
+      continue;
+    }
+    const document_ = JSON.parse(exchange.text);
+    if (format === 'vda5050') {
+      assert.equal(document_.orders.length, robots.length, 'one VDA 5050 order a robot');
+      for (const order of document_.orders) assert.ok(order.nodes.length > 0 && order.nodes[0].nodePosition, 'orders have positioned nodes');
+    }
+    if (format === 'geojson') {
+      const lines = document_.features.filter((feature) => feature.geometry?.type === 'LineString');
+      assert.equal(lines.length, robots.length, 'a LineString a robot');
+    }
+  }
+}
+
 function same_rgb(a, b) {
   return a[0] === b[0] && a[1] === b[1] && a[2] === b[2];
 }
@@ -317,6 +368,28 @@ test('the page opens with an example loaded and the first click plans it', async
 
 test('the canvas shows each sub-area in its own colour', async () => {
   await check_sub_area_colours(page, shared.first);
+});
+
+test('each export format of the plan downloads under the server\'s name and type', async () => {
+  assert.equal(await page.locator('.export-button:disabled').count(), 0, 'the exports are offered once the plan is stored');
+  await check_exports(page, shared.first);
+});
+
+test('a refused export shows the API\'s problem', async () => {
+  await page.fill('#max-nodes-input', '0');
+  const exchange = await Promise.all([
+    page.waitForResponse((r) => r.url().includes('/export?')),
+    page.click('.export-button[data-format="vda5050"]'),
+  ]).then(([response]) => response);
+  assert.equal(exchange.status(), 400);
+  const problem = await exchange.json();
+  await page.locator('#error-banner:not([hidden])').waitFor();
+  assert.ok((await page.locator('#error-banner').textContent()).includes(problem.detail), 'the problem\'s sentence is shown');
+  const at_input = problem.errors?.find((error) => error.path === '/query/max_nodes');
+  assert.ok(at_input, `the problem names the query parameter: ${JSON.stringify(problem)}`);
+  assert.ok((await page.locator('#max-nodes-input + .field-error').textContent()).includes(at_input.message), 'its message sits by the input');
+  await screenshot(page, 'viewer-export-refused.png');
+  await page.fill('#max-nodes-input', '');
 });
 
 test('hovering a cell tells its coordinates and owner', async () => {
@@ -512,6 +585,154 @@ test('resizing keeps the top-left of the map and drops robots outside it', async
   assert.deepEqual(exchange.request.robots.map((robot) => robot.start), [[0, 0], [2, 4]]);
 });
 
+// A map_server pair made here: 40x30 pixels of 5 cm, free (254) but for a
+// black 10x10 block and one grey (unknown) pixel. With coverage cells of
+// 25 cm (5 pixels) the coverage grid is 6 rows by 8 columns, and the blocked
+// cells are the block's four and the grey pixel's one.
+const kPgmMap = {
+  width: 40,
+  height: 30,
+  resolution: 0.05,
+  origin: [-1.0, -0.5, 0.0],
+  coverage_cell_m: 0.25,
+  blocked: ['2,3', '2,4', '3,3', '3,4', '0,7'],
+};
+
+function write_map_pair(dir) {
+  const { width, height } = kPgmMap;
+  const pixels = new Uint8Array(width * height).fill(254);
+  for (let r = 10; r < 20; ++r) for (let c = 15; c < 25; ++c) pixels[r * width + c] = 0;
+  pixels[1 * width + 38] = 128;
+  const header = Buffer.from(`P5\n# made by viewer.test.mjs\n${width} ${height}\n255\n`, 'ascii');
+  const pgm = Buffer.concat([header, Buffer.from(pixels)]);
+  const pgm_path = path.join(dir, 'room.pgm');
+  const yaml_path = path.join(dir, 'room.yaml');
+  fs.writeFileSync(pgm_path, pgm);
+  fs.writeFileSync(
+    yaml_path,
+    [
+      'image: room.pgm  # next to this file',
+      `resolution: ${kPgmMap.resolution}`,
+      `origin: [${kPgmMap.origin.join(', ')}]`,
+      'negate: 0',
+      'occupied_thresh: 0.65',
+      'free_thresh: 0.196',
+      '',
+    ].join('\n'),
+  );
+  return { pgm_path, yaml_path, pgm_base64: pgm.toString('base64') };
+}
+
+test('a PGM + YAML pair loads, and its plan is drawn on the coverage grid', async () => {
+  const pair = write_map_pair(kArtifacts);
+  await page.setInputFiles('#load-map-files', [pair.yaml_path, pair.pgm_path]);
+  await page.waitForFunction(() => document.getElementById('plan-canvas').dataset.rows === '30');
+  assert.deepEqual(await canvas_size(page), { rows: 30, cols: 40 }, 'the map\'s own pixels are shown until a plan');
+  assert.equal(await page.locator('#world-fields').isVisible(), true);
+  assert.equal(await page.locator('input[name="tool"][value="obstacle"]').isDisabled(), true, 'the map\'s obstacles are not edited here');
+  assert.equal(await page.locator('#robot-list > li').count(), 0);
+  const black = await cell_pixel(page, 15, 20, 0.5, 0.5);
+  assert.ok(black[0] + black[1] + black[2] < 200, `the black block is drawn as an obstacle, got ${black}`);
+
+  await page.fill('#cell-m-input', String(kPgmMap.coverage_cell_m));
+  await page.locator('#cell-m-input').blur();
+  await page.fill('#speed-input', '0.5');
+  await page.locator('#speed-input').blur();
+  await page.check('input[name="tool"][value="robot"]');
+
+  // Pixel [0, 36] is free, but its coverage cell [0, 7] holds the grey pixel.
+  await click_cell(page, 0, 36);
+  const refused = await plan_with_click(page);
+  assert.equal(refused.status, 422, JSON.stringify(refused.body));
+  const at_fault = refused.body.errors.find((error) => error.path.startsWith('/robots/0'));
+  assert.ok(at_fault, `the problem names robot 0: ${JSON.stringify(refused.body)}`);
+  const entry = page.locator('#robot-list > li').first();
+  await entry.locator('.field-error').first().waitFor();
+  assert.ok((await entry.locator('.field-error').allTextContents()).some((text) => text.includes(at_fault.message)));
+  await screenshot(page, 'viewer-pgm-blocked-robot.png');
+  await page.click('#robot-list > li .remove-robot');
+
+  await click_cell(page, 2, 2);
+  await click_cell(page, 27, 37);
+  assert.equal(await page.locator('#robot-list > li').count(), 2);
+  await screenshot(page, 'viewer-pgm-loaded.png');
+
+  const exchange = await plan_with_click(page);
+  assert.equal(exchange.status, 200, JSON.stringify(exchange.body));
+  const { image } = exchange.request.map;
+  assert.equal(image.pgm_base64, pair.pgm_base64, 'the PGM is sent byte for byte');
+  assert.equal(image.resolution, kPgmMap.resolution);
+  assert.deepEqual(image.origin, kPgmMap.origin);
+  assert.equal(image.negate, 0);
+  assert.equal(image.free_thresh, 0.196);
+  assert.equal(exchange.request.map.coverage_cell_m, kPgmMap.coverage_cell_m);
+  // Pixel centres: x = -1 + (col + 0.5) * 0.05, y = -0.5 + (30 - row - 0.5) * 0.05.
+  assert.deepEqual(exchange.request.robots.map((robot) => robot.position), [{ x: -0.875, y: 0.875 }, { x: 0.875, y: -0.375 }]);
+  assert.ok(exchange.request.robots.every((robot) => robot.speed_m_per_s === 0.5 && robot.start === undefined));
+
+  const { body } = exchange;
+  assert.equal(body.assignment.length, 6);
+  assert.equal(body.assignment[0].length, 8);
+  assert.deepEqual(body.robots.map((robot) => robot.start), [[0, 0], [5, 7]], 'positions snap to their coverage cells');
+  const blocked = body.assignment.flatMap((row, r) => row.map((owner, c) => [owner, `${r},${c}`])).filter(([owner]) => owner < 0);
+  assert.deepEqual(blocked.map(([, cell]) => cell).sort(), [...kPgmMap.blocked].sort());
+  assert.deepEqual(
+    { rows: body.map_frame.rows, cols: body.map_frame.cols, cell: body.map_frame.coverage_cell_m, origin: body.map_frame.origin },
+    { rows: 6, cols: 8, cell: kPgmMap.coverage_cell_m, origin: kPgmMap.origin },
+  );
+
+  await wait_for_metric(page, 'makespan_m', body.metrics.makespan_m.toFixed(2));
+  assert.deepEqual(await canvas_size(page), { rows: 6, cols: 8 }, 'the plan is drawn on the 6x8 coverage grid');
+  for (const cell of kPgmMap.blocked) {
+    const [r, c] = cell.split(',').map(Number);
+    const pixel = await cell_pixel(page, r, c, 0.5, 0.5);
+    assert.ok(pixel[0] + pixel[1] + pixel[2] < 200, `blocked coverage cell [${cell}] is drawn dark, got ${pixel}`);
+  }
+  await check_sub_area_colours(page, body);
+  assert.equal(await metric(page, 'area_m2'), body.metrics.area_m2.toFixed(2));
+  assert.equal(await metric(page, 'lower_bound_m'), body.metrics.lower_bound_m.toFixed(2));
+  const first_row = await page.locator('#robot-table tbody tr').first().locator('td[data-figure]').allTextContents();
+  assert.deepEqual(first_row, [body.robots[0].path_length_m.toFixed(2), body.robots[0].estimated_duration_s.toFixed(2)]);
+  shared.pgm = body;
+  await screenshot(page, 'viewer-pgm-plan.png');
+});
+
+test('on the coverage grid robots move by whole cells, in metres through map_frame', async () => {
+  await click_cell(page, 5, 0);
+  const entries = page.locator('#robot-list > li');
+  assert.equal(await entries.count(), 3);
+  const exchange = await plan_with_click(page);
+  assert.equal(exchange.status, 200, JSON.stringify(exchange.body));
+  // The centre of coverage cell [5, 0]: x = -1 + 0.5 * 0.25, y = -0.5 + 0.5 * 0.25.
+  assert.deepEqual(exchange.request.robots[2].position, { x: -0.875, y: -0.375 });
+  assert.deepEqual(exchange.body.robots[2].start, [5, 0]);
+  assert.deepEqual(await canvas_size(page), { rows: 6, cols: 8 });
+  await wait_for_metric(page, 'makespan_m', exchange.body.metrics.makespan_m.toFixed(2));
+  shared.pgm = exchange.body;
+  await screenshot(page, 'viewer-pgm-three-robots.png');
+});
+
+test('the exports of a plan in metres download too', async () => {
+  await check_exports(page, shared.pgm);
+});
+
+test('a stored plan of a PGM map opens on its coverage grid', async () => {
+  const viewer = await open_page(`${server.base_url}/?plan=${encodeURIComponent(shared.pgm.id)}`);
+  await wait_for_metric(viewer, 'makespan_m', shared.pgm.metrics.makespan_m.toFixed(2));
+  assert.deepEqual(await canvas_size(viewer), { rows: 6, cols: 8 });
+  await check_sub_area_colours(viewer, shared.pgm);
+  await viewer.close();
+});
+
+test('a YAML the page cannot read is named with its line', async () => {
+  const file = path.join(kArtifacts, 'block-list.yaml');
+  fs.writeFileSync(file, 'image: room.pgm\nresolution: 0.05\norigin:\n  - 0\n  - 0\n  - 0\n');
+  await page.setInputFiles('#load-map-files', [file, path.join(kArtifacts, 'room.pgm')]);
+  await page.locator('#error-banner:not([hidden])').waitFor();
+  assert.match(await page.locator('#error-banner').textContent(), /Line 3: "origin" has no value on its line/);
+  assert.deepEqual(await canvas_size(page), { rows: 6, cols: 8 }, 'the map on show stays');
+});
+
 // 512x512 cells, 16 walled rooms of 32x32 with a pillar each and a robot
 // in each: the whole canvas at about a pixel a cell, with a free-cell count
 // (16,128) that plans in seconds.
@@ -598,10 +819,10 @@ test('an unknown plan id shows the API\'s 404 over an example map', async () => 
 });
 
 test('no console errors on any page', () => {
-  const unexpected = console_errors.filter((error) => !kExpectedErrors.some((pattern) => pattern.test(error.text)));
+  const unexpected = console_errors.filter((error) => !kExpectedErrors.some(([pattern]) => pattern.test(error.text)));
   assert.deepEqual(unexpected, []);
-  for (const pattern of kExpectedErrors) {
+  for (const [pattern, times] of kExpectedErrors) {
     const count = console_errors.filter((error) => pattern.test(error.text)).length;
-    assert.ok(count <= 1, `${pattern} is logged once at most, got ${JSON.stringify(console_errors)}`);
+    assert.ok(count <= times, `${pattern} is logged ${times} times at most, got ${JSON.stringify(console_errors)}`);
   }
 });
