@@ -733,6 +733,33 @@ test('a YAML the page cannot read is named with its line', async () => {
   assert.deepEqual(await canvas_size(page), { rows: 6, cols: 8 }, 'the map on show stays');
 });
 
+test('a request file with map.occupancy loads with its rows flipped and plans as sent', async () => {
+  // 20x12 pixels of 10 cm, one occupied pixel at the bottom-left (data row
+  // 0 is the bottom); cells of 40 cm make a 3x5 coverage grid.
+  const width = 20;
+  const height = 12;
+  const data = Array(width * height).fill(0);
+  data[0] = 100;
+  const map = { occupancy: { width, height, resolution: 0.1, origin: [0, 0, 0], data }, coverage_cell_m: 0.4 };
+  const request = { map, robots: [{ id: 'a', position: { x: 1.9, y: 1.1 } }], options: { unreachable: 'ignore' } };
+  const file = path.join(kArtifacts, 'occupancy-request.json');
+  fs.writeFileSync(file, JSON.stringify(request));
+  await page.setInputFiles('#load-file', file);
+  await page.waitForFunction(() => document.getElementById('plan-canvas').dataset.rows === '12');
+  const bottom_left = await cell_pixel(page, 11, 0, 0.5, 0.5);
+  assert.ok(bottom_left[0] + bottom_left[1] + bottom_left[2] < 200, `data row 0 is drawn at the bottom, got ${bottom_left}`);
+  const exchange = await plan_with_click(page);
+  assert.equal(exchange.status, 200, JSON.stringify(exchange.body));
+  assert.deepEqual(exchange.request.map, map, 'the map goes out as loaded');
+  assert.deepEqual(exchange.request.robots[0].position, { x: 1.9, y: 1.1 }, 'an unmoved robot keeps its position');
+  assert.equal(exchange.body.assignment.length, 3);
+  assert.equal(exchange.body.assignment[0].length, 5);
+  assert.equal(exchange.body.assignment[2][0], -1, 'the bottom-left coverage cell is blocked');
+  assert.deepEqual(exchange.body.robots[0].start, [0, 4]);
+  await wait_for_metric(page, 'makespan_m', exchange.body.metrics.makespan_m.toFixed(2));
+  assert.deepEqual(await canvas_size(page), { rows: 3, cols: 5 });
+});
+
 // 512x512 cells, 16 walled rooms of 32x32 with a pillar each and a robot
 // in each: the whole canvas at about a pixel a cell, with a free-cell count
 // (16,128) that plans in seconds.
