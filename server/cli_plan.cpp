@@ -62,7 +62,8 @@ bool read_export_flags(const std::optional<std::string>& format, const std::opti
   if (format && *format != "json" && !api::export_format_from(*format)) {
     return usage_error(err, "--format must be one of " + std::string(kFormats) + ", got '" + *format + "'");
   }
-  if (max_nodes && format != "vda5050") return usage_error(err, "--max-nodes applies to --format vda5050 only");
+  if (max_nodes && format != "vda5050")
+    return usage_error(err, "--max-nodes applies to --format vda5050 only");
   if (!format || *format == "json") return true;
   auto query = api::parse_export_query(format, max_nodes);
   if (const auto* problem = std::get_if<api::ProblemDetails>(&query)) {

@@ -170,7 +170,8 @@ std::string route_label(const std::string& path) {
   if (path.rfind(plans, 0) == 0) {
     const std::size_t slash = path.find('/', plans.size());
     if (slash == std::string::npos) return "/v1/plans/{id}";
-    if (slash > plans.size() && path.compare(slash, std::string::npos, "/export") == 0) return "/v1/plans/{id}/export";
+    if (slash > plans.size() && path.compare(slash, std::string::npos, "/export") == 0)
+      return "/v1/plans/{id}/export";
   }
   if (path.rfind("/v1/", 0) == 0) return "/v1/{unknown}";
   return "/{file}";

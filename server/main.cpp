@@ -18,7 +18,8 @@ struct Subcommand {
 int run_help(int argc, char** argv);
 
 constexpr std::array kSubcommands{
-    Subcommand{"plan", "plan FILE|- [--pretty] [--format F]  plan one request, print the response or an export",
+    Subcommand{"plan",
+               "plan FILE|- [--pretty] [--format F]  plan one request, print the response or an export",
                gridsweep::server::run_plan},
     Subcommand{"serve", "serve [--OPTION VALUE]... run the HTTP service (serve --help lists options)",
                gridsweep::server::run_serve},

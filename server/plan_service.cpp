@@ -328,15 +328,18 @@ ServiceAnswer PlanService::export_plan(const std::string& id, const api::ExportQ
   auto row = store_->find(id);
   if (!row) return problem_answer(api::ErrorCode::kNotFound, "no plan has the id '" + id + "'");
   if (row->status != PlanStatus::kDone) {
-    return problem_answer(api::ErrorCode::kConflict, fmt::format("plan '{}' is {}; only a done plan can be exported",
-                                                                 row->id, to_string(row->status)));
+    return problem_answer(
+        api::ErrorCode::kConflict,
+        fmt::format("plan '{}' is {}; only a done plan can be exported", row->id, to_string(row->status)));
   }
   auto rendered = api::render_export(json::parse(row->result), query);
   if (const auto* problem = std::get_if<api::ProblemDetails>(&rendered)) {
     // The stored result is our own document, so this is our bug.
     const api::FieldError fault = problem->errors.empty() ? api::FieldError{} : problem->errors.front();
-    spdlog::error("plan {}: the stored result cannot be exported: {}: {}", row->id, fault.path, fault.message);
-    return problem_answer(api::ErrorCode::kInternal, "the stored plan cannot be exported; the error is logged");
+    spdlog::error("plan {}: the stored result cannot be exported: {}: {}", row->id, fault.path,
+                  fault.message);
+    return problem_answer(api::ErrorCode::kInternal,
+                          "the stored plan cannot be exported; the error is logged");
   }
   auto& rendition = std::get<api::Export>(rendered);
   ServiceAnswer answer;

@@ -17,10 +17,9 @@ struct FormatName {
   std::string_view name;
 };
 
-constexpr std::array kFormats{FormatName{ExportFormat::kVda5050, "vda5050"},
-                              FormatName{ExportFormat::kNavPath, "nav_path"},
-                              FormatName{ExportFormat::kGeoJson, "geojson"},
-                              FormatName{ExportFormat::kCsv, "csv"}};
+constexpr std::array kFormats{
+    FormatName{ExportFormat::kVda5050, "vda5050"}, FormatName{ExportFormat::kNavPath, "nav_path"},
+    FormatName{ExportFormat::kGeoJson, "geojson"}, FormatName{ExportFormat::kCsv, "csv"}};
 
 constexpr std::string_view kFormatList = "vda5050, nav_path, geojson, csv";
 
@@ -34,7 +33,8 @@ std::string echoed(const std::string& text) {
 }
 
 ProblemDetails query_problem(std::string path, std::string message) {
-  return make_problem(ErrorCode::kBadRequest, "the export query is invalid", {{std::move(path), std::move(message)}});
+  return make_problem(ErrorCode::kBadRequest, "the export query is invalid",
+                      {{std::move(path), std::move(message)}});
 }
 
 std::optional<int> positive_int(const std::string& text) {
@@ -76,8 +76,8 @@ std::variant<ExportQuery, ProblemDetails> parse_export_query(const std::optional
   query.max_nodes = positive_int(*max_nodes);
   if (!query.max_nodes) {
     return query_problem("/query/max_nodes", "must be an integer in [1, " +
-                                                 std::to_string(std::numeric_limits<int>::max()) + "], got '" +
-                                                 echoed(*max_nodes) + "'");
+                                                 std::to_string(std::numeric_limits<int>::max()) +
+                                                 "], got '" + echoed(*max_nodes) + "'");
   }
   return query;
 }

@@ -66,12 +66,12 @@ Export render_geojson(const ExportPlan& plan, bool pretty) {
   json features = json::array();
   for (std::size_t r = 0; r < plan.robots.size(); ++r) {
     const double cell_area = plan.frame.cell_m * plan.frame.cell_m;
-    features.push_back(feature_json(multipolygon_json(outlines[r]),
-                                    {{"kind", "sub_area"},
-                                     {"robot_id", plan.robots[r].id},
-                                     {"robot_index", r},
-                                     {"area_cells", area_cells[r]},
-                                     {"area_m2", round_metres(area_cells[r] * cell_area)}}));
+    features.push_back(
+        feature_json(multipolygon_json(outlines[r]), {{"kind", "sub_area"},
+                                                      {"robot_id", plan.robots[r].id},
+                                                      {"robot_index", r},
+                                                      {"area_cells", area_cells[r]},
+                                                      {"area_m2", round_metres(area_cells[r] * cell_area)}}));
   }
   for (std::size_t r = 0; r < plan.robots.size(); ++r) {
     const ExportRobot& robot = plan.robots[r];

@@ -19,7 +19,8 @@ json header_json(const ExportPlan& plan) {
 
 // A rotation about z by yaw; w >= 0 because headings lie in [-pi, pi].
 json orientation_json(double yaw) {
-  return {{"x", 0.0}, {"y", 0.0}, {"z", round_unit(std::sin(yaw / 2.0))}, {"w", round_unit(std::cos(yaw / 2.0))}};
+  return {
+      {"x", 0.0}, {"y", 0.0}, {"z", round_unit(std::sin(yaw / 2.0))}, {"w", round_unit(std::cos(yaw / 2.0))}};
 }
 
 json pose_json(const ExportPlan& plan, const Waypoint& point) {

@@ -26,9 +26,7 @@ using Read = std::optional<Fault>;
 
 bool is_int(const json& value) { return value.is_number_integer() || value.is_number_unsigned(); }
 
-bool is_finite_number(const json& value) {
-  return value.is_number() && std::isfinite(value.get<double>());
-}
+bool is_finite_number(const json& value) { return value.is_number() && std::isfinite(value.get<double>()); }
 
 Read read_assignment(const json& document, ExportPlan& plan, int robots) {
   const auto it = document.find("assignment");
@@ -40,11 +38,13 @@ Read read_assignment(const json& document, ExportPlan& plan, int robots) {
   for (std::size_t r = 0; r < it->size(); ++r) {
     const json& row = (*it)[r];
     const std::string where = "/assignment/" + std::to_string(r);
-    if (!row.is_array() || row.size() != cols) return Fault{where, "must hold " + std::to_string(cols) + " cells"};
+    if (!row.is_array() || row.size() != cols)
+      return Fault{where, "must hold " + std::to_string(cols) + " cells"};
     for (std::size_t c = 0; c < cols; ++c) {
       const json& owner = row[c];
       if (!is_int(owner) || owner.get<long long>() < -1 || owner.get<long long>() >= robots) {
-        return Fault{where + "/" + std::to_string(c), "must be -1 or a robot index below " + std::to_string(robots)};
+        return Fault{where + "/" + std::to_string(c),
+                     "must be -1 or a robot index below " + std::to_string(robots)};
       }
       plan.owner.push_back(owner.get<int>());
     }
@@ -76,7 +76,8 @@ Read read_map_frame(const json& document, ExportPlan& plan) {
     const int expected = std::string_view(key) == "rows" ? plan.frame.rows : plan.frame.cols;
     const auto size = frame.find(key);
     if (size == frame.end() || !is_int(*size) || size->get<long long>() != expected)
-      return Fault{std::string("/map_frame/") + key, "must be " + std::to_string(expected) + ", as the assignment"};
+      return Fault{std::string("/map_frame/") + key,
+                   "must be " + std::to_string(expected) + ", as the assignment"};
   }
   plan.frame_id = id->get<std::string>();
   plan.frame.cell_m = cell->get<double>();
@@ -94,7 +95,8 @@ Read read_path(const json& value, const std::string& where, const MapFrame& fram
     const long long row = cell[0].get<long long>();
     const long long col = cell[1].get<long long>();
     if (row < 0 || row >= frame.rows || col < 0 || col >= frame.cols)
-      return Fault{at, "must lie inside the " + std::to_string(frame.rows) + "x" + std::to_string(frame.cols) + " map"};
+      return Fault{at, "must lie inside the " + std::to_string(frame.rows) + "x" +
+                           std::to_string(frame.cols) + " map"};
     const Cell next{static_cast<int>(row), static_cast<int>(col)};
     if (!path.empty() && std::abs(next.row - path.back().row) + std::abs(next.col - path.back().col) != 1)
       return Fault{at, "must be a 4-neighbour of the cell before it"};
@@ -150,7 +152,8 @@ Read read_document(const json& document, ExportPlan& plan) {
 std::variant<ExportPlan, ProblemDetails> read_plan_document(const nlohmann::json& response) {
   ExportPlan plan;
   if (auto fault = read_document(response, plan)) {
-    return make_problem(ErrorCode::kInvalidRequest, "the document is not a plan response that can be exported",
+    return make_problem(ErrorCode::kInvalidRequest,
+                        "the document is not a plan response that can be exported",
                         {{fault->path, fault->message}});
   }
   return plan;

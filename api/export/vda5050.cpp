@@ -59,15 +59,9 @@ json order_json(const ExportPlan& plan, const ExportRobot& robot, std::optional<
     nodes.push_back(node_json(plan, robot, i, i < base));
     if (i + 1 < count) edges.push_back(edge_json(plan, robot, i, i + 1 < base));
   }
-  return {{"headerId", 0},
-          {"timestamp", ""},
-          {"version", kProtocolVersion},
-          {"manufacturer", ""},
-          {"serialNumber", robot.id},
-          {"orderId", order_id(plan, robot)},
-          {"orderUpdateId", 0},
-          {"nodes", std::move(nodes)},
-          {"edges", std::move(edges)}};
+  return {{"headerId", 0},      {"timestamp", ""},           {"version", kProtocolVersion},
+          {"manufacturer", ""}, {"serialNumber", robot.id},  {"orderId", order_id(plan, robot)},
+          {"orderUpdateId", 0}, {"nodes", std::move(nodes)}, {"edges", std::move(edges)}};
 }
 
 }  // namespace

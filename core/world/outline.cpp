@@ -130,7 +130,8 @@ bool contains(const LatticeRing& ring, double px, double py) {
     const Corner a = ring.corners[i];
     const Corner b = ring.corners[j];
     if ((a.y > py) != (b.y > py)) {
-      const double x_cross = a.x + (py - a.y) * static_cast<double>(b.x - a.x) / static_cast<double>(b.y - a.y);
+      const double x_cross =
+          a.x + (py - a.y) * static_cast<double>(b.x - a.x) / static_cast<double>(b.y - a.y);
       if (px < x_cross) inside = !inside;
     }
   }

@@ -11,18 +11,12 @@ namespace gridsweep::api {
 namespace {
 
 constexpr ErrorCode kEveryCode[] = {
-    ErrorCode::kMalformedJson,
-    ErrorCode::kBadRequest,
-    ErrorCode::kNotFound,
-    ErrorCode::kConflict,
-    ErrorCode::kMethodNotAllowed,
-    ErrorCode::kLengthRequired,
-    ErrorCode::kBodyTooLarge,
-    ErrorCode::kUnsupportedMediaType,
-    ErrorCode::kInvalidRequest,
-    ErrorCode::kQueueFull,
-    ErrorCode::kNotReady,
-    ErrorCode::kDeadlineExceeded,
+    ErrorCode::kMalformedJson,    ErrorCode::kBadRequest,
+    ErrorCode::kNotFound,         ErrorCode::kConflict,
+    ErrorCode::kMethodNotAllowed, ErrorCode::kLengthRequired,
+    ErrorCode::kBodyTooLarge,     ErrorCode::kUnsupportedMediaType,
+    ErrorCode::kInvalidRequest,   ErrorCode::kQueueFull,
+    ErrorCode::kNotReady,         ErrorCode::kDeadlineExceeded,
     ErrorCode::kInternal,
 };
 

@@ -207,7 +207,8 @@ TEST_F(Cli, PrintsEachExportOfAWorldUnitPlanAsItsGoldenFile) {
     const Run run = gridsweep("plan --pretty --format " + std::string(format) + " " + quoted(request));
     ASSERT_EQ(run.status, 0) << run.err;
     EXPECT_EQ(run.err, "");
-    EXPECT_EQ(run.out, read_text(kExamples / "exports" / ("warehouse-metres." + std::string(format) + ".json")))
+    EXPECT_EQ(run.out,
+              read_text(kExamples / "exports" / ("warehouse-metres." + std::string(format) + ".json")))
         << format;
   }
   const Run geojson = gridsweep("plan --pretty --format geojson " + quoted(request));
@@ -243,13 +244,16 @@ TEST_F(Cli, RefusesAnUnknownFormat) {
 }
 
 TEST_F(Cli, RefusesABadMaxNodes) {
-  const Run zero = gridsweep("plan --format vda5050 --max-nodes 0 " + quoted(kExamples / "small.request.json"));
+  const Run zero =
+      gridsweep("plan --format vda5050 --max-nodes 0 " + quoted(kExamples / "small.request.json"));
   EXPECT_EQ(zero.status, 2);
-  EXPECT_EQ(zero.err.rfind("gridsweep plan: --max-nodes must be an integer in [1, 2147483647], got '0'\n", 0), 0u)
+  EXPECT_EQ(zero.err.rfind("gridsweep plan: --max-nodes must be an integer in [1, 2147483647], got '0'\n", 0),
+            0u)
       << zero.err;
   const Run other = gridsweep("plan --format csv --max-nodes 4 " + quoted(kExamples / "small.request.json"));
   EXPECT_EQ(other.status, 2);
-  EXPECT_EQ(other.err.rfind("gridsweep plan: --max-nodes applies to --format vda5050 only\n", 0), 0u) << other.err;
+  EXPECT_EQ(other.err.rfind("gridsweep plan: --max-nodes applies to --format vda5050 only\n", 0), 0u)
+      << other.err;
   const Run json_format = gridsweep("plan --max-nodes 4 " + quoted(kExamples / "small.request.json"));
   EXPECT_EQ(json_format.status, 2);
   EXPECT_EQ(json_format.err.rfind("gridsweep plan: --max-nodes applies to --format vda5050 only\n", 0), 0u)
@@ -264,8 +268,8 @@ TEST_F(Cli, RefusesAFormatFlagWithoutAValue) {
 
 TEST_F(Cli, HelpPlanListsTheFormats) {
   const Run run = gridsweep("help plan");
-  for (const char* format : {"--format vda5050", "--format nav_path", "--format geojson", "--format csv",
-                             "--max-nodes N"}) {
+  for (const char* format :
+       {"--format vda5050", "--format nav_path", "--format geojson", "--format csv", "--max-nodes N"}) {
     EXPECT_NE(run.out.find(format), std::string::npos) << format;
   }
 }

@@ -34,7 +34,8 @@ inline std::vector<std::string> ascii_rows(std::string_view ascii) {
 }
 
 struct RobotAt {
-  RobotAt(std::string robot_id, Cell start_cell, std::optional<double> speed = std::nullopt, double turn = 0.0)
+  RobotAt(std::string robot_id, Cell start_cell, std::optional<double> speed = std::nullopt,
+          double turn = 0.0)
       : id(std::move(robot_id)), start(start_cell), speed_m_per_s(speed), turn_time_s(turn) {}
   std::string id;
   Cell start;

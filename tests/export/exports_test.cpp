@@ -69,7 +69,8 @@ void expect_order_fields(const json& order) {
     for (const char* key : {"nodeId", "sequenceId", "released", "actions", "nodePosition"})
       EXPECT_TRUE(node.contains(key)) << key;
     EXPECT_TRUE(node["actions"].is_array());
-    for (const char* key : {"x", "y", "theta", "mapId"}) EXPECT_TRUE(node["nodePosition"].contains(key)) << key;
+    for (const char* key : {"x", "y", "theta", "mapId"})
+      EXPECT_TRUE(node["nodePosition"].contains(key)) << key;
   }
   for (const auto& edge : order["edges"]) {
     for (const char* key : {"edgeId", "sequenceId", "released", "startNodeId", "endNodeId", "actions"})
@@ -85,7 +86,8 @@ TEST(Vda5050, OneOrderARobotWithEveryRequiredField) {
       const json& robot = response["robots"][r];
       expect_order_fields(orders[r]);
       EXPECT_EQ(orders[r]["serialNumber"], robot["id"]);
-      EXPECT_EQ(orders[r]["orderId"], response["id"].get<std::string>() + ":" + robot["id"].get<std::string>());
+      EXPECT_EQ(orders[r]["orderId"],
+                response["id"].get<std::string>() + ":" + robot["id"].get<std::string>());
     }
   }
 }
@@ -124,8 +126,10 @@ TEST(Vda5050, SequenceIdsAlternateNodeEdgeAndEdgesJoinTheirNeighbours) {
         EXPECT_EQ(edges[i]["sequenceId"], 2 * i + 1);
         EXPECT_EQ(edges[i]["startNodeId"], nodes[i]["nodeId"]);
         EXPECT_EQ(edges[i]["endNodeId"], nodes[i + 1]["nodeId"]);
-        const double dx = nodes[i + 1]["nodePosition"]["x"].get<double>() - nodes[i]["nodePosition"]["x"].get<double>();
-        const double dy = nodes[i + 1]["nodePosition"]["y"].get<double>() - nodes[i]["nodePosition"]["y"].get<double>();
+        const double dx =
+            nodes[i + 1]["nodePosition"]["x"].get<double>() - nodes[i]["nodePosition"]["x"].get<double>();
+        const double dy =
+            nodes[i + 1]["nodePosition"]["y"].get<double>() - nodes[i]["nodePosition"]["y"].get<double>();
         EXPECT_NEAR(edges[i]["length"].get<double>(), std::hypot(dx, dy), 1e-5);
       }
       std::set<std::string> ids;
@@ -344,7 +348,8 @@ TEST(UnitFrame, LoneCellRobotGetsOneNodeFacingTheMapAxis) {
 
 // ---- the query and broken documents -------------------------------------
 
-FieldError query_fault(const std::optional<std::string>& format, const std::optional<std::string>& max_nodes) {
+FieldError query_fault(const std::optional<std::string>& format,
+                       const std::optional<std::string>& max_nodes) {
   auto parsed = parse_export_query(format, max_nodes);
   const auto* problem = std::get_if<ProblemDetails>(&parsed);
   if (!problem) {
@@ -418,7 +423,8 @@ TEST(ExportDocument, NamesWhereABrokenDocumentIsBroken) {
       {json::json_pointer("/robots"), json::array(), "/robots", "must be a non-empty array"},
       {json::json_pointer("/assignment/1"), json::array({0}), "/assignment/1", "must hold 8 cells"},
       {json::json_pointer("/assignment/0/0"), 2, "/assignment/0/0", "must be -1 or a robot index below 2"},
-      {json::json_pointer("/map_frame/coverage_cell_m"), 0, "/map_frame/coverage_cell_m", "must be a number > 0"},
+      {json::json_pointer("/map_frame/coverage_cell_m"), 0, "/map_frame/coverage_cell_m",
+       "must be a number > 0"},
       {json::json_pointer("/map_frame/origin"), json::array({1, 2}), "/map_frame/origin",
        "must be [x, y, yaw], three numbers"},
       {json::json_pointer("/map_frame/rows"), 5, "/map_frame/rows", "must be 4, as the assignment"},

@@ -59,7 +59,8 @@ inline std::vector<Polygon2D> polygons_of(const nlohmann::json& coordinates) {
     Polygon2D polygon;
     for (std::size_t i = 0; i < rings.size(); ++i) {
       Ring ring;
-      for (const auto& position : rings[i]) ring.push_back({position[0].get<double>(), position[1].get<double>()});
+      for (const auto& position : rings[i])
+        ring.push_back({position[0].get<double>(), position[1].get<double>()});
       if (i == 0) {
         polygon.outer = std::move(ring);
       } else {
@@ -78,14 +79,16 @@ inline ::testing::AssertionResult well_formed(const std::vector<Polygon2D>& poly
     if (ring.size() < 5) return "a ring of " + std::to_string(ring.size()) + " positions";
     if (std::abs(ring.front().x - ring.back().x) > 1e-9 || std::abs(ring.front().y - ring.back().y) > 1e-9)
       return "an open ring";
-    if ((signed_area(ring) > 0) != outer) return outer ? "a clockwise outer ring" : "a counter-clockwise hole";
+    if ((signed_area(ring) > 0) != outer)
+      return outer ? "a clockwise outer ring" : "a counter-clockwise hole";
     const std::size_t n = ring.size() - 1;
     for (std::size_t i = 0; i < n; ++i) {
       const Point2D a = ring[(i + n - 1) % n];
       const Point2D b = ring[i];
       const Point2D c = ring[(i + 1) % n];
       const double cross = (b.x - a.x) * (c.y - b.y) - (b.y - a.y) * (c.x - b.x);
-      if (std::abs(cross) < 1e-9) return "a corner at position " + std::to_string(i) + " where the ring goes straight";
+      if (std::abs(cross) < 1e-9)
+        return "a corner at position " + std::to_string(i) + " where the ring goes straight";
     }
     return "";
   };

@@ -44,8 +44,8 @@ std::vector<int> owners(std::string_view ascii, MapFrame& frame) {
     const auto& polygons = outlines[static_cast<std::size_t>(r)];
     const double expected = cells[static_cast<std::size_t>(r)] * frame.cell_m * frame.cell_m;
     if (std::abs(polygons_area(polygons) - expected) > 1e-6)
-      return ::testing::AssertionFailure() << "region " << r << " has area " << polygons_area(polygons)
-                                           << ", its cells " << expected;
+      return ::testing::AssertionFailure()
+             << "region " << r << " has area " << polygons_area(polygons) << ", its cells " << expected;
     if (auto formed = well_formed(polygons); !formed) return formed << " (region " << r << ")";
   }
   return ::testing::AssertionSuccess();

@@ -21,8 +21,8 @@ constexpr std::string_view kRoom = R"(
 
 PlanRequest room_request() {
   return world_request(kRoom,
-                       {{"a", {0, 0}, 0.8, 2.0}, {"b", {4, 9}, 1.25, 0.0}, {"c", {0, 9}, std::nullopt, 3.0}}, 0.4,
-                       {-3.0, 1.5, 0.25}, "floor-2");
+                       {{"a", {0, 0}, 0.8, 2.0}, {"b", {4, 9}, 1.25, 0.0}, {"c", {0, 9}, std::nullopt, 3.0}},
+                       0.4, {-3.0, 1.5, 0.25}, "floor-2");
 }
 
 TEST(ResponseMetres, NamesTheMapFrame) {
@@ -66,7 +66,8 @@ TEST(ResponseMetres, AddsMetricsInMetres) {
   const json response = planned(room_request());
   const json& metrics = response["metrics"];
   double longest = 0.0;
-  for (const auto& robot : response["robots"]) longest = std::max(longest, robot["path_length_m"].get<double>());
+  for (const auto& robot : response["robots"])
+    longest = std::max(longest, robot["path_length_m"].get<double>());
   EXPECT_DOUBLE_EQ(metrics["makespan_m"].get<double>(), longest);
   EXPECT_NEAR(metrics["lower_bound_m"].get<double>(), (metrics["lower_bound"].get<int>() - 1) * 0.4, 1e-9);
   EXPECT_NEAR(metrics["area_m2"].get<double>(), metrics["free_cells"].get<int>() * 0.16, 1e-9);
@@ -77,7 +78,8 @@ TEST(ResponseMetres, LeavesACellsMapResponseAsItWas) {
   request.frame.reset();
   const json response = planned(request);
   EXPECT_FALSE(response.contains("map_frame"));
-  for (const char* key : {"makespan_m", "lower_bound_m", "area_m2"}) EXPECT_FALSE(response["metrics"].contains(key));
+  for (const char* key : {"makespan_m", "lower_bound_m", "area_m2"})
+    EXPECT_FALSE(response["metrics"].contains(key));
   for (const auto& robot : response["robots"]) {
     for (const char* key : {"waypoints", "path_length_m", "estimated_duration_s"}) {
       EXPECT_FALSE(robot.contains(key)) << key;
@@ -87,7 +89,8 @@ TEST(ResponseMetres, LeavesACellsMapResponseAsItWas) {
 
 TEST(ResponseMetres, RoundsToTheMicrometreWithoutNegativeZero) {
   // An origin that puts a cell centre a hair below zero.
-  const PlanRequest request = world_request(".....\n.....\n", {{"a", {1, 0}}}, 0.1, {-0.05 - 1e-9, -0.05, 0.0});
+  const PlanRequest request =
+      world_request(".....\n.....\n", {{"a", {1, 0}}}, 0.1, {-0.05 - 1e-9, -0.05, 0.0});
   const json response = planned(request);
   const std::string text = response["robots"][0]["waypoints"].dump();
   EXPECT_EQ(text.find("-0.0,"), std::string::npos) << text;

@@ -17,22 +17,26 @@ Cell step_of(Cell from, Cell to) { return {to.row - from.row, to.col - from.col}
 ::testing::AssertionResult turning_points_hold(const std::vector<Cell>& path) {
   const std::vector<Cell> points = turning_points(path);
   if (points.empty()) return ::testing::AssertionFailure() << "no turning points";
-  if (points.front() != path.front()) return ::testing::AssertionFailure() << "the first point is not the start";
+  if (points.front() != path.front())
+    return ::testing::AssertionFailure() << "the first point is not the start";
   if (points.back() != path.back()) return ::testing::AssertionFailure() << "the last point is not the end";
-  if (path.size() == 1 && points.size() != 1) return ::testing::AssertionFailure() << "a lone cell gives one point";
-  if (cells_through(points) != path) return ::testing::AssertionFailure() << "walking the legs gives another path";
+  if (path.size() == 1 && points.size() != 1)
+    return ::testing::AssertionFailure() << "a lone cell gives one point";
+  if (cells_through(points) != path)
+    return ::testing::AssertionFailure() << "walking the legs gives another path";
   std::size_t at = 1;
   for (std::size_t i = 1; i + 1 < path.size(); ++i) {
     const bool turns = step_of(path[i - 1], path[i]) != step_of(path[i], path[i + 1]);
     if (!turns) continue;
     if (at + 1 >= points.size() || points[at] != path[i]) {
-      return ::testing::AssertionFailure() << "path cell " << i << " " << to_string(path[i])
-                                           << " turns but is not the next turning point";
+      return ::testing::AssertionFailure()
+             << "path cell " << i << " " << to_string(path[i]) << " turns but is not the next turning point";
     }
     ++at;
   }
   if (path.size() > 1 && at + 1 != points.size()) {
-    return ::testing::AssertionFailure() << points.size() - at - 1 << " turning points where the path goes straight";
+    return ::testing::AssertionFailure()
+           << points.size() - at - 1 << " turning points where the path goes straight";
   }
   return ::testing::AssertionSuccess();
 }

@@ -15,13 +15,14 @@ using nlohmann::json;
 std::string world_plan_body() {
   std::vector<int> data(8 * 6, 0);
   data[2 * 8 + 4] = 100;
-  json body = {{"map",
-                {{"occupancy",
-                  {{"width", 8}, {"height", 6}, {"resolution", 0.5}, {"origin", {1.0, -2.0, 0.0}}, {"data", data}}},
-                 {"frame_id", "dock"}}},
-               {"robots",
-                {{{"id", "a"}, {"position", {{"x", 1.25}, {"y", -1.75}}}, {"speed_m_per_s", 0.5}},
-                 {{"id", "b"}, {"position", {{"x", 4.75}, {"y", 0.75}}}, {"speed_m_per_s", 0.5}}}}};
+  json body = {
+      {"map",
+       {{"occupancy",
+         {{"width", 8}, {"height", 6}, {"resolution", 0.5}, {"origin", {1.0, -2.0, 0.0}}, {"data", data}}},
+        {"frame_id", "dock"}}},
+      {"robots",
+       {{{"id", "a"}, {"position", {{"x", 1.25}, {"y", -1.75}}}, {"speed_m_per_s", 0.5}},
+        {{"id", "b"}, {"position", {{"x", 4.75}, {"y", 0.75}}}, {"speed_m_per_s", 0.5}}}}};
   return body.dump();
 }
 
@@ -70,10 +71,10 @@ TEST_F(Exports, EveryFormatComesWithItsMediaTypeAndFileName) {
     const char* content_type;
     const char* extension;
   };
-  for (const Expected& expected : {Expected{"vda5050", "application/json", "json"},
-                                   Expected{"nav_path", "application/json", "json"},
-                                   Expected{"geojson", "application/geo+json", "geojson"},
-                                   Expected{"csv", "text/csv; charset=utf-8; header=present", "csv"}}) {
+  for (const Expected& expected :
+       {Expected{"vda5050", "application/json", "json"}, Expected{"nav_path", "application/json", "json"},
+        Expected{"geojson", "application/geo+json", "geojson"},
+        Expected{"csv", "text/csv; charset=utf-8; header=present", "csv"}}) {
     auto answer = server_.client().Get("/v1/plans/" + id + "/export?format=" + expected.format);
     ASSERT_TRUE(answer);
     ASSERT_EQ(answer->status, 200) << answer->body;
@@ -142,7 +143,8 @@ TEST(ExportsWhileBusy, APlanThatIsNotDoneIs409) {
   auto slow = client.Post("/v1/plans", {{"Prefer", "respond-async"}}, large_plan_body(300, 2, 60'000),
                           "application/json");
   ASSERT_TRUE(slow && slow->status == 202);
-  auto queued = client.Post("/v1/plans", {{"Prefer", "respond-async"}}, small_plan_body(), "application/json");
+  auto queued =
+      client.Post("/v1/plans", {{"Prefer", "respond-async"}}, small_plan_body(), "application/json");
   ASSERT_TRUE(queued && queued->status == 202);
   const std::string queued_id = json::parse(queued->body)["id"];
   const std::string slow_id = json::parse(slow->body)["id"];
@@ -200,7 +202,8 @@ TEST_F(Exports, OpenApiDocumentsTheRoute) {
   const json document = json::parse(server_.client().Get("/openapi.json")->body);
   const json& route = document["paths"]["/v1/plans/{id}/export"];
   ASSERT_TRUE(route.contains("get")) << route.dump();
-  for (const char* status : {"200", "400", "404", "409"}) EXPECT_TRUE(route["get"]["responses"].contains(status));
+  for (const char* status : {"200", "400", "404", "409"})
+    EXPECT_TRUE(route["get"]["responses"].contains(status));
 }
 
 }  // namespace
