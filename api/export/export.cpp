@@ -70,9 +70,8 @@ std::variant<ExportQuery, ProblemDetails> parse_export_query(const std::optional
   }
   ExportQuery query{*parsed, std::nullopt};
   if (!max_nodes) return query;
-  if (*parsed != ExportFormat::kVda5050) {
-    return query_problem("/query/max_nodes", "applies to format=vda5050 only");
-  }
+  // Checked for every format, used by vda5050 only: a download form keeps
+  // its field filled while the format changes.
   query.max_nodes = positive_int(*max_nodes);
   if (!query.max_nodes) {
     return query_problem("/query/max_nodes", "must be an integer in [1, " +

@@ -20,7 +20,7 @@ std::optional<ExportFormat> export_format_from(std::string_view name);
 /// What a client asked for: `?format=...&max_nodes=N`.
 struct ExportQuery {
   ExportFormat format = ExportFormat::kVda5050;
-  std::optional<int> max_nodes;  ///< VDA 5050 only: nodes in each order's base
+  std::optional<int> max_nodes;  ///< nodes in each order's base; other formats ignore it
 };
 
 /// Checks the query parameters as they came (absent = nullopt). A fault is

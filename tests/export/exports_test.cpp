@@ -393,10 +393,14 @@ TEST(ExportQuery, RefusesMaxNodesThatIsNotAPositiveInteger) {
   }
 }
 
-TEST(ExportQuery, RefusesMaxNodesForOtherFormats) {
-  const FieldError fault = query_fault(std::string("csv"), std::string("4"));
-  EXPECT_EQ(fault.path, "/query/max_nodes");
-  EXPECT_EQ(fault.message, "applies to format=vda5050 only");
+TEST(ExportQuery, ChecksMaxNodesForOtherFormatsWhichIgnoreIt) {
+  auto parsed = parse_export_query(std::string("csv"), std::string("4"));
+  ASSERT_TRUE(std::holds_alternative<ExportQuery>(parsed));
+  const json response = planned(world_request(test_maps()[0], {{"a", {0, 0}}}, 0.5, {}));
+  auto with = render_export(response, std::get<ExportQuery>(parsed));
+  auto without = render_export(response, {ExportFormat::kCsv, std::nullopt});
+  EXPECT_EQ(std::get<Export>(with).body, std::get<Export>(without).body);
+  EXPECT_EQ(query_fault(std::string("geojson"), std::string("x")).path, "/query/max_nodes");
 }
 
 FieldError document_fault(const json& document) {

@@ -123,7 +123,11 @@ TEST_F(Exports, BadQueryParametersAre400WithTheirPath) {
   expect_problem(client.Get(base + "?format=kml"), 400, "/query/format");
   expect_problem(client.Get(base + "?format=csv&format=geojson"), 400, "/query/format");
   expect_problem(client.Get(base + "?format=vda5050&max_nodes=0"), 400, "/query/max_nodes");
-  expect_problem(client.Get(base + "?format=geojson&max_nodes=3"), 400, "/query/max_nodes");
+  expect_problem(client.Get(base + "?format=geojson&max_nodes=none"), 400, "/query/max_nodes");
+  // A valid max_nodes is ignored by the formats it does not apply to.
+  auto ignored = client.Get(base + "?format=geojson&max_nodes=3");
+  ASSERT_TRUE(ignored);
+  EXPECT_EQ(ignored->status, 200) << ignored->body;
 }
 
 TEST_F(Exports, OnlyGetIsAllowed) {
