@@ -4,6 +4,7 @@
 // 8 and 16 bit), their base64 text, and the map_server YAML fields beside
 // them, so that each case is a map_server PGM + YAML pair made in the test.
 #include <cstdint>
+#include <initializer_list>
 #include <string>
 #include <string_view>
 #include <variant>
@@ -108,6 +109,13 @@ inline nlohmann::json position_robot(std::string id, double x, double y) {
 /// that a map with islands is accepted.
 inline nlohmann::json world_request(nlohmann::json map, nlohmann::json robots) {
   return {{"map", std::move(map)}, {"robots", std::move(robots)}, {"options", {{"unreachable", "ignore"}}}};
+}
+/// A braced list of robots is always an array: clang reads {robot} as the
+/// robot itself, GCC as an array of one.
+inline nlohmann::json world_request(nlohmann::json map, std::initializer_list<nlohmann::json> robots) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const auto& robot : robots) list.push_back(robot);
+  return world_request(std::move(map), std::move(list));
 }
 
 inline std::variant<api::PlanRequest, api::ProblemDetails> parse(const nlohmann::json& request,

@@ -218,7 +218,7 @@ TEST(MapServerPair, MapSaversUnknownGreyIsUnknownOnlyBelowItsFreeThreshold) {
   MapYaml yaml;
   yaml.resolution = 1.0;
   yaml.free_thresh = 0.196;
-  const json robots = {maps_testing::position_robot("r1", 0.5, 0.5)};
+  const json robots = json::array({maps_testing::position_robot("r1", 0.5, 0.5)});
   const auto strict = maps_testing::parse(
       maps_testing::world_request({{"image", yaml.image_json(maps_testing::write_p5(image))}}, robots));
   ASSERT_TRUE(std::holds_alternative<api::PlanRequest>(strict));

@@ -61,6 +61,7 @@ json warehouse_map(double cell_m = 1.0) {
 }
 
 json warehouse_request(json robots) { return world_request(warehouse_map(), std::move(robots)); }
+json warehouse_request(std::initializer_list<json> robots) { return world_request(warehouse_map(), robots); }
 
 const api::PlanRequest* accepted(const api::ParseResult& result) {
   const auto* request = std::get_if<api::PlanRequest>(&result);
@@ -207,8 +208,8 @@ TEST(WorldRequest, SpeedsInCellsWinOverSpeedsInMetres) {
 }
 
 TEST(WorldRequest, CellsRequestsCarryNoFrame) {
-  const json request = {{"map", {{"rows", 1}, {"cols", 2}, {"cells", {".."}}}},
-                        {"robots", {{{"id", "r1"}, {"start", {0, 0}}}}}};
+  const json request = {{"map", {{"rows", 1}, {"cols", 2}, {"cells", json::array({".."})}}},
+                        {"robots", json::array({{{"id", "r1"}, {"start", {0, 0}}}})}};
   const auto result = parse(request);
   ASSERT_NE(accepted(result), nullptr);
   EXPECT_FALSE(accepted(result)->frame.has_value());
@@ -314,13 +315,13 @@ TEST(RobotPosition, NotAnObjectOfTwoNumbers) {
 }
 
 TEST(RobotPosition, OnlyOnMapsInWorldUnits) {
-  const json map = {{"rows", 1}, {"cols", 2}, {"cells", {".."}}};
+  const json map = {{"rows", 1}, {"cols", 2}, {"cells", json::array({".."})}};
   json robot = {{"id", "r1"}, {"start", {0, 0}}, {"position", {{"x", 0.5}, {"y", 0.5}}}};
-  EXPECT_TRUE(only_error({{"map", map}, {"robots", {robot}}}, "/robots/0/position",
+  EXPECT_TRUE(only_error({{"map", map}, {"robots", json::array({robot})}}, "/robots/0/position",
                          "is only for maps in world units (map.occupancy or map.image)"));
   robot.erase("position");
   robot["speed_m_per_s"] = 1.0;
-  EXPECT_TRUE(only_error({{"map", map}, {"robots", {robot}}}, "/robots/0/speed_m_per_s",
+  EXPECT_TRUE(only_error({{"map", map}, {"robots", json::array({robot})}}, "/robots/0/speed_m_per_s",
                          "is only for maps in world units (map.occupancy or map.image)"));
 }
 
