@@ -1,6 +1,7 @@
 #include "api/maps/map_server.hpp"
 
 #include <cmath>
+#include <vector>
 
 namespace gridsweep::api {
 
@@ -33,12 +34,16 @@ OccupancyRaster raster_from_image(const PgmImage& image, double resolution, Pose
                                   const ImageThresholds& thresholds) {
   OccupancyRaster raster{image.width, image.height, resolution, origin, {}};
   raster.pixels.resize(image.pixels.size());
+  // At most 65536 values against millions of pixels: each is judged once.
+  std::vector<PixelState> state_of(static_cast<std::size_t>(image.maxval) + 1);
+  for (int value = 0; value <= image.maxval; ++value) {
+    state_of[static_cast<std::size_t>(value)] = image_pixel_state(value, image.maxval, thresholds);
+  }
   const auto width = static_cast<std::size_t>(image.width);
   for (std::size_t top_row = 0; top_row < static_cast<std::size_t>(image.height); ++top_row) {
     const std::size_t bottom_row = static_cast<std::size_t>(image.height) - 1 - top_row;
     for (std::size_t x = 0; x < width; ++x) {
-      raster.pixels[bottom_row * width + x] =
-          image_pixel_state(image.pixels[top_row * width + x], image.maxval, thresholds);
+      raster.pixels[bottom_row * width + x] = state_of[image.pixels[top_row * width + x]];
     }
   }
   return raster;
