@@ -66,6 +66,7 @@ TEST_F(Exports, EveryFormatComesWithItsMediaTypeAndFileName) {
   ASSERT_FALSE(id.empty());
   const json result = stored_result(id);
   ASSERT_TRUE(result.contains("map_frame"));
+  EXPECT_TRUE(schema_errors(result, "PlanResponse").empty()) << result.dump().substr(0, 400);
   struct Expected {
     const char* format;
     const char* content_type;
