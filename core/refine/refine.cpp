@@ -29,7 +29,7 @@ constexpr double kEps = 1e-9;
 constexpr int kAutoIterationsPerRobot = 150;
 constexpr double kAutoCellsReplanned = 4.0e6;
 /// Perturbations tried after the balancing converges, per robot.
-constexpr int kKicksPerRobot = 4;
+constexpr int kKicksPerRobot = 2;
 
 int auto_budget(const Problem& problem) {
   const int n = problem.robot_count();
