@@ -2,6 +2,7 @@
 // and a rotated frame; plus the query parameters and broken documents.
 #include <cmath>
 #include <numbers>
+#include <random>
 #include <sstream>
 
 #include "api/export/export.hpp"
@@ -446,6 +447,45 @@ TEST(ExportDocument, NamesWhereABrokenDocumentIsBroken) {
     EXPECT_EQ(fault.message, broken.message) << broken.path;
   }
   EXPECT_EQ(document_fault(json::array()).path, "");
+}
+
+// Whatever a document holds, rendering gives an export or a problem, never
+// an exception or a crash: seeded random values at random places of a good
+// document, in every format.
+TEST(ExportDocument, SurvivesSeededRandomDamage) {
+  const json good =
+      planned(world_request(test_maps()[2], seeded_robots(test_maps()[2], 3, 5u), 0.5, {}), "p");
+  const std::vector<json> values = {
+      json(),        json(-1),       json(1e308),         json(-0.0),         json("x"),
+      json::array(), json::object(), json::array({1, 2}), json(4294967296LL), json(true)};
+  std::vector<json::json_pointer> places;
+  const json flat = good.flatten();
+  for (const auto& item : flat.items()) places.emplace_back(item.key());
+  std::mt19937 engine(77);
+  int problems = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    json document = good;
+    for (int hits = 1 + static_cast<int>(engine() % 3); hits > 0; --hits) {
+      json::json_pointer where = places[engine() % places.size()];
+      if (engine() % 2 == 0 && !where.empty()) where = where.parent_pointer();
+      const json& value = values[engine() % values.size()];
+      try {
+        document[where] = value;
+      } catch (const json::exception&) {
+        // An earlier hit changed the shape above this place; skip it.
+      }
+    }
+    for (ExportFormat format :
+         {ExportFormat::kVda5050, ExportFormat::kNavPath, ExportFormat::kGeoJson, ExportFormat::kCsv}) {
+      std::variant<Export, ProblemDetails> rendered;
+      ASSERT_NO_THROW(rendered = render_export(document, {format, 2})) << document.dump().substr(0, 300);
+      if (const auto* problem = std::get_if<ProblemDetails>(&rendered)) {
+        ASSERT_EQ(problem->errors.size(), 1u);
+        ++problems;
+      }
+    }
+  }
+  EXPECT_GT(problems, 0) << "the damage never reached a checked field";
 }
 
 }  // namespace
