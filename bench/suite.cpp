@@ -32,7 +32,7 @@ using Clock = std::chrono::steady_clock;
 
 constexpr const char* kUsage =
     "usage: gridsweep_bench [--runs N] [--partitioners rpep,darp,voronoi] [--refine off|on|both]\n"
-    "                       [--timeout-ms N] [--json FILE] [--csv FILE] PATH...\n"
+    "                       [--timeout-ms N] [--turn-cost X] [--json FILE] [--csv FILE] PATH...\n"
     "PATH is a request file or a directory of them (*.json, in name order).\n";
 
 struct SuiteOptions {
@@ -41,6 +41,7 @@ struct SuiteOptions {
                                             PartitionerKind::kVoronoi};
   std::vector<bool> refine{false, true};
   int timeout_ms = 120'000;
+  std::optional<double> turn_cost;  ///< overrides each request's options.turn_cost
   std::string json_path;
   std::string csv_path;
   std::vector<std::filesystem::path> inputs;
@@ -119,6 +120,12 @@ SuiteOptions parse_arguments(int argc, char** argv) {
       options.runs = parse_positive(arg, value());
     } else if (arg == "--timeout-ms") {
       options.timeout_ms = parse_positive(arg, value());
+    } else if (arg == "--turn-cost") {
+      const std::string text = value();
+      std::size_t used = 0;
+      const double cost = std::stod(text, &used);
+      if (used != text.size() || cost < 0.0) throw std::invalid_argument("--turn-cost needs a number >= 0");
+      options.turn_cost = cost;
     } else if (arg == "--json") {
       options.json_path = value();
     } else if (arg == "--csv") {
@@ -245,6 +252,7 @@ Row measure(const std::string& map, const gridsweep::api::PlanRequest& request, 
   gridsweep::PlanOptions options = request.options;
   options.partitioner = partitioner;
   options.refine = refine;
+  if (suite.turn_cost) options.turn_cost = *suite.turn_cost;
   std::vector<double> times;
   std::vector<double> cpu_times;
   try {

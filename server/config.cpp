@@ -30,6 +30,8 @@ std::vector<IntOption> int_options() {
        [](ServerConfig& c, long long v) { c.max_body_bytes = static_cast<std::size_t>(v); }},
       {"max-cells", 1, 1LL << 26,
        [](ServerConfig& c, long long v) { c.limits.max_cells = static_cast<int>(v); }},
+      {"max-map-pixels", 1, 1LL << 30,
+       [](ServerConfig& c, long long v) { c.limits.max_map_pixels = static_cast<int>(v); }},
       {"max-robots", 1, 100'000,
        [](ServerConfig& c, long long v) { c.limits.max_robots = static_cast<int>(v); }},
       {"timeout-ms", 1, 86'400'000,
@@ -203,6 +205,7 @@ std::string serve_usage() {
       "  --queue N              planning jobs waiting for a worker (64); beyond: 503\n"
       "  --max-body-bytes N     largest request body (4194304); beyond: 413\n"
       "  --max-cells N          largest map, rows * cols (4194304)\n"
+      "  --max-map-pixels N     largest occupancy grid or PGM, width * height (67108864)\n"
       "  --max-robots N         most robots in a request (1024)\n"
       "  --timeout-ms N         default planning deadline (30000)\n"
       "  --max-timeout-ms N     largest deadline a client may ask for (300000)\n"

@@ -42,14 +42,16 @@ TEST(ServeConfig, FlagWinsOverEnvironmentWhichWinsOverDefault) {
 }
 
 TEST(ServeConfig, EveryLimitHasAFlag) {
-  auto parsed = parse_serve_config({"--max-body-bytes", "2048", "--max-cells", "100", "--max-robots", "5",
-                                    "--timeout-ms", "10", "--max-timeout-ms", "20", "--max-json-depth", "8",
-                                    "--host", "127.0.0.1", "--log-format", "json", "--behind-proxy"},
-                                   env_of({}));
+  auto parsed = parse_serve_config(
+      {"--max-body-bytes", "2048", "--max-cells", "100", "--max-map-pixels", "4096", "--max-robots", "5",
+       "--timeout-ms", "10", "--max-timeout-ms", "20", "--max-json-depth", "8", "--host", "127.0.0.1",
+       "--log-format", "json", "--behind-proxy"},
+      env_of({}));
   ASSERT_TRUE(std::holds_alternative<ServerConfig>(parsed)) << std::get<std::string>(parsed);
   const auto& config = std::get<ServerConfig>(parsed);
   EXPECT_EQ(config.max_body_bytes, 2048u);
   EXPECT_EQ(config.limits.max_cells, 100);
+  EXPECT_EQ(config.limits.max_map_pixels, 4096);
   EXPECT_EQ(config.limits.max_robots, 5);
   EXPECT_EQ(config.limits.default_timeout_ms, 10);
   EXPECT_EQ(config.limits.max_timeout_ms, 20);

@@ -157,7 +157,10 @@ std::string plan_body(const std::vector<std::string>& rows, const std::vector<st
                       const json& options) {
   json robots = json::array();
   for (std::size_t i = 0; i < starts.size(); ++i) {
-    robots.push_back({{"id", "r" + std::to_string(i + 1)}, {"start", {starts[i].first, starts[i].second}}});
+    // Appended, not "r" + ...: GCC 12 warns falsely (-Wrestrict) on that.
+    std::string id = "r";
+    id += std::to_string(i + 1);
+    robots.push_back({{"id", id}, {"start", {starts[i].first, starts[i].second}}});
   }
   json body = {{"map", {{"rows", rows.size()}, {"cols", rows.front().size()}, {"cells", rows}}},
                {"robots", robots}};
