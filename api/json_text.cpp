@@ -69,4 +69,13 @@ std::string to_pretty_text(const nlohmann::json& value) {
   return out;
 }
 
+std::string echo_ascii(std::string_view text) {
+  constexpr std::size_t kShown = 40;
+  std::string out;
+  for (const unsigned char ch : text.substr(0, kShown))
+    out += (ch >= 0x20 && ch < 0x7f) ? static_cast<char>(ch) : '?';
+  if (text.size() > kShown) out += "...";
+  return out;
+}
+
 }  // namespace gridsweep::api

@@ -164,8 +164,8 @@ constexpr std::string_view kDocument = R"openapi({
           "start": {"$ref": "#/components/schemas/Cell"},
           "position": {"type": "object", "required": ["x", "y"], "additionalProperties": false,
                        "properties": {"x": {"type": "number"}, "y": {"type": "number"}}, "description": "Metres in the map frame, snapped to its coverage cell."},
-          "speed": {"type": "number", "exclusiveMinimum": 0, "description": "Cells per unit time; only ratios matter."},
-          "speed_m_per_s": {"type": "number", "exclusiveMinimum": 0, "maximum": 100},
+          "speed": {"type": "number", "minimum": 0.001, "maximum": 1000, "description": "Cells per unit time; only ratios matter."},
+          "speed_m_per_s": {"type": "number", "minimum": 0.001, "maximum": 100},
           "turn_time_s": {"type": "number", "minimum": 0, "maximum": 86400, "default": 0}
         }
       },

@@ -749,6 +749,13 @@ ParsedMap parse_world_map(const json& map, const RequestLimits& limits, Errors& 
   if (frame_id) out.frame_id = *frame_id;
   if (!raster || !cell_m || !unknown_is_free || !frame_id) return out;
   const CoverageSize size = coverage_size(*raster, *cell_m);
+  if (size.rows < 1 || size.cols < 1) {
+    errors.add("/map/coverage_cell_m", "makes a coverage grid of " + count_text(size.rows) + "x" +
+                                           count_text(size.cols) +
+                                           " cells: the whole map spans less than a millionth of one "
+                                           "cell; use a smaller coverage_cell_m");
+    return out;
+  }
   if (size.rows * size.cols > static_cast<double>(limits.max_cells)) {
     errors.add("/map/coverage_cell_m", "makes a coverage grid of " + count_text(size.rows) + "x" +
                                            count_text(size.cols) + " cells, more than the limit of " +
@@ -861,15 +868,22 @@ std::optional<Cell> read_robot_start(const json& robot, const std::string& path,
   return cell;
 }
 
+constexpr double kMinSpeed = 0.001;
+constexpr double kMaxSpeed = 1000.0;
+
 std::optional<double> read_robot_speed(const json& robot, const std::string& path, Errors& errors) {
   const auto it = robot.find("speed");
   if (it == robot.end()) return 1.0;
-  if (it->is_number() && it->get<double>() > 0.0) return it->get<double>();
+  // Bounded, not only positive: a speed of 1e-300 makes every time a plan
+  // reports infinite, which JSON cannot carry.
+  if (it->is_number() && it->get<double>() >= kMinSpeed && it->get<double>() <= kMaxSpeed)
+    return it->get<double>();
   errors.add(child(path, "speed"),
-             "must be a number greater than 0 (cells per unit time), got " + describe(*it));
+             "must be a number from 0.001 to 1000 (cells per unit time), got " + describe(*it));
   return std::nullopt;
 }
 
+constexpr double kMinSpeedMPerS = 0.001;
 constexpr double kMaxSpeedMPerS = 100.0;
 constexpr double kMaxTurnTimeS = 86'400.0;
 
@@ -878,12 +892,11 @@ std::optional<RobotMotion> read_robot_motion(const json& robot, const std::strin
   RobotMotion motion;
   bool ok = true;
   if (const json* v = find_field(robot, "speed_m_per_s")) {
-    if (v->is_number() && v->get<double>() > 0.0 && v->get<double>() <= kMaxSpeedMPerS) {
+    if (v->is_number() && v->get<double>() >= kMinSpeedMPerS && v->get<double>() <= kMaxSpeedMPerS) {
       motion.speed_m_per_s = v->get<double>();
     } else {
-      errors.add(
-          child(path, "speed_m_per_s"),
-          "must be a number of metres per second, greater than 0 and at most 100, got " + describe(*v));
+      errors.add(child(path, "speed_m_per_s"),
+                 "must be a number of metres per second from 0.001 to 100, got " + describe(*v));
       ok = false;
     }
   }

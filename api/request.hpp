@@ -27,14 +27,14 @@ struct RequestLimits {
   int max_depth = 64;  ///< JSON nesting depth accepted while parsing
 };
 
-/// A request that passed every check: a valid core problem, the options with
-/// every default filled in, and the deadline the client asked for (capped).
 /// How a robot moves in metres; only the response's estimates use it.
 struct RobotMotion {
   std::optional<double> speed_m_per_s;
   double turn_time_s = 0.0;  ///< time a turn of 90 degrees costs
 };
 
+/// A request that passed every check: a valid core problem, the options with
+/// every default filled in, and the deadline the client asked for (capped).
 struct PlanRequest {
   Problem problem;
   PlanOptions options;

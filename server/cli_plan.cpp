@@ -187,12 +187,13 @@ int run_plan(const std::vector<std::string>& args, std::istream& in, std::ostrea
   const auto body = read_input(plan_args->file, in, err);
   if (!body) return kExitBadInput;
 
-  api::ParseResult parsed = api::parse_plan_request(std::string_view(*body), api::RequestLimits{});
-  if (const auto* problem = std::get_if<api::ProblemDetails>(&parsed))
-    return report(*problem, plan_args->pretty, err);
-  const auto& request = std::get<api::PlanRequest>(parsed);
-
   try {
+    // Inside the try: a parser fault must end as the internal-error
+    // document and exit code, not as an uncaught exception.
+    api::ParseResult parsed = api::parse_plan_request(std::string_view(*body), api::RequestLimits{});
+    if (const auto* problem = std::get_if<api::ProblemDetails>(&parsed))
+      return report(*problem, plan_args->pretty, err);
+    const auto& request = std::get<api::PlanRequest>(parsed);
     const Deadline deadline = Deadline::after(std::chrono::milliseconds(request.timeout_ms));
     const Plan plan = gridsweep::plan(request.problem, request.options, deadline);
     const int status = print_result(api::plan_to_json(request, plan), *plan_args, out, err);

@@ -7,6 +7,7 @@
 #include <random>
 #include <stdexcept>
 
+#include "api/json_text.hpp"
 #include "api/response.hpp"
 #include "core/deadline.hpp"
 #include "core/planner.hpp"
@@ -311,7 +312,8 @@ void PlanService::persist(const Job& job, const JobOutcome& outcome) {
 
 ServiceAnswer PlanService::find(const std::string& id) {
   auto row = store_->find(id);
-  if (!row) return problem_answer(api::ErrorCode::kNotFound, "no plan has the id '" + id + "'");
+  if (!row)
+    return problem_answer(api::ErrorCode::kNotFound, "no plan has the id '" + api::echo_ascii(id) + "'");
   ServiceAnswer answer;
   answer.plan_id = row->id;
   answer.body =
@@ -326,7 +328,8 @@ ServiceAnswer PlanService::find(const std::string& id) {
 
 ServiceAnswer PlanService::export_plan(const std::string& id, const api::ExportQuery& query) {
   auto row = store_->find(id);
-  if (!row) return problem_answer(api::ErrorCode::kNotFound, "no plan has the id '" + id + "'");
+  if (!row)
+    return problem_answer(api::ErrorCode::kNotFound, "no plan has the id '" + api::echo_ascii(id) + "'");
   if (row->status != PlanStatus::kDone) {
     return problem_answer(
         api::ErrorCode::kConflict,
@@ -377,7 +380,7 @@ ServiceAnswer PlanService::remove(const std::string& id) {
   }
   if (running) running->cancel(CancelReason::kDeleted);
   if (!store_->remove(id))
-    return problem_answer(api::ErrorCode::kNotFound, "no plan has the id '" + id + "'");
+    return problem_answer(api::ErrorCode::kNotFound, "no plan has the id '" + api::echo_ascii(id) + "'");
   ServiceAnswer answer;
   answer.status = 204;
   return answer;

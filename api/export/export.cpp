@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "api/export/formats.hpp"
+#include "api/json_text.hpp"
 
 namespace gridsweep::api {
 
@@ -22,15 +23,6 @@ constexpr std::array kFormats{
     FormatName{ExportFormat::kGeoJson, "geojson"}, FormatName{ExportFormat::kCsv, "csv"}};
 
 constexpr std::string_view kFormatList = "vda5050, nav_path, geojson, csv";
-
-// A query value goes back to the client inside a JSON string; only
-// printable ASCII is echoed, so the problem document always serialises.
-std::string echoed(const std::string& text) {
-  std::string out;
-  for (unsigned char ch : text.substr(0, 40)) out += (ch >= 0x20 && ch < 0x7f) ? static_cast<char>(ch) : '?';
-  if (text.size() > 40) out += "...";
-  return out;
-}
 
 ProblemDetails query_problem(std::string path, std::string message) {
   return make_problem(ErrorCode::kBadRequest, "the export query is invalid",
@@ -65,8 +57,8 @@ std::variant<ExportQuery, ProblemDetails> parse_export_query(const std::optional
   if (!format) return query_problem("/query/format", "is required: one of " + std::string(kFormatList));
   const auto parsed = export_format_from(*format);
   if (!parsed) {
-    return query_problem("/query/format",
-                         "must be one of " + std::string(kFormatList) + ", got '" + echoed(*format) + "'");
+    return query_problem("/query/format", "must be one of " + std::string(kFormatList) + ", got '" +
+                                              echo_ascii(*format) + "'");
   }
   ExportQuery query{*parsed, std::nullopt};
   if (!max_nodes) return query;
@@ -76,7 +68,7 @@ std::variant<ExportQuery, ProblemDetails> parse_export_query(const std::optional
   if (!query.max_nodes) {
     return query_problem("/query/max_nodes", "must be an integer in [1, " +
                                                  std::to_string(std::numeric_limits<int>::max()) +
-                                                 "], got '" + echoed(*max_nodes) + "'");
+                                                 "], got '" + echo_ascii(*max_nodes) + "'");
   }
   return query;
 }

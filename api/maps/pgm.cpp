@@ -151,6 +151,11 @@ std::variant<Header, DecodeError> read_header(std::string_view bytes, long long 
   // Exactly one whitespace byte ends the header; the raster may begin with
   // any byte, whitespace included.
   if (reader.at_end()) return DecodeError{"ends right after its header, before any pixel"};
+  // Netpbm allows no comment there: a '#' would be read as pixels.
+  if (!is_pgm_space(reader.peek())) {
+    return DecodeError{"has " + show_byte(reader.peek()) + " at byte " + std::to_string(reader.pos()) +
+                       " right after the maxval, where one whitespace byte must end the header"};
+  }
   header.data_start = reader.pos() + 1;
   return header;
 }

@@ -25,9 +25,9 @@ struct DecodeError {
 
 /// Decodes a binary (P5) or ASCII (P2) PGM with maxval 1..65535 (16-bit P5
 /// samples are big-endian). Comments run from '#' to the end of the line
-/// anywhere in the header. width * height is checked against max_pixels
-/// before any pixel storage is allocated; bytes after the first image are
-/// ignored, as readers of multi-image files do. Never throws.
+/// anywhere in the header before the maxval; one whitespace byte follows it. width * height is checked
+/// against max_pixels before any pixel storage is allocated; bytes after the first image are ignored, as
+/// readers of multi-image files do. Never throws.
 std::variant<PgmImage, DecodeError> decode_pgm(std::string_view bytes, long long max_pixels);
 
 /// Decodes standard base64 (RFC 4648, section 4). Whitespace is skipped, so

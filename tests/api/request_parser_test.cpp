@@ -414,15 +414,20 @@ TEST(RobotParser, RefusesTwoRobotsOnOneCell) {
                      "distinct"));
 }
 
-TEST(RobotParser, RefusesASpeedThatIsNotPositive) {
+TEST(RobotParser, RefusesASpeedOutsideItsRange) {
   json request = small_request();
   request["robots"][0]["speed"] = 0;
   EXPECT_TRUE(has_only_error(request, "/robots/0/speed",
-                             "must be a number greater than 0 (cells per unit time), got 0"));
+                             "must be a number from 0.001 to 1000 (cells per unit time), got 0"));
+  // Positive but so small that every time the plan reports would be infinite.
+  request["robots"][0]["speed"] = 5e-324;
+  EXPECT_EQ(field_errors(request).size(), 1u);
+  request["robots"][0]["speed"] = 1e300;
+  EXPECT_EQ(field_errors(request).size(), 1u);
   request["robots"][0]["speed"] = "fast";
   EXPECT_TRUE(
       has_only_error(request, "/robots/0/speed",
-                     "must be a number greater than 0 (cells per unit time), got the string \"fast\""));
+                     "must be a number from 0.001 to 1000 (cells per unit time), got the string \"fast\""));
 }
 
 TEST(RobotParser, ClipsLongStringsInMessages) {
@@ -430,8 +435,9 @@ TEST(RobotParser, ClipsLongStringsInMessages) {
   request["robots"][0]["speed"] = std::string(1000, 'f');
   const auto errors = field_errors(request);
   ASSERT_EQ(errors.size(), 1u);
-  EXPECT_EQ(errors[0].message, "must be a number greater than 0 (cells per unit time), got the string \"" +
-                                   std::string(40, 'f') + "\"...");
+  EXPECT_EQ(errors[0].message,
+            "must be a number from 0.001 to 1000 (cells per unit time), got the string \"" +
+                std::string(40, 'f') + "\"...");
 }
 
 TEST(RobotParser, QuotesInvalidUtf8FromADocumentBuiltInCode) {
@@ -439,7 +445,7 @@ TEST(RobotParser, QuotesInvalidUtf8FromADocumentBuiltInCode) {
   request["robots"][0]["speed"] = "f\xFF";
   EXPECT_TRUE(has_only_error(
       request, "/robots/0/speed",
-      "must be a number greater than 0 (cells per unit time), got the string \"f\xEF\xBF\xBD\""));
+      "must be a number from 0.001 to 1000 (cells per unit time), got the string \"f\xEF\xBF\xBD\""));
 }
 
 // ---- reachability ------------------------------------------------------------

@@ -171,6 +171,13 @@ TEST(MalformedPgm, ATruncatedHeader) {
                          "pixel"));
 }
 
+TEST(MalformedPgm, ACommentRightAfterTheMaxval) {
+  // Taken as the header's end, the comment's bytes would become pixels.
+  EXPECT_TRUE(refused_as("P5\n2 1\n255#x\n\xfe\xfe",
+                         "decodes to an image that has '#' at byte 10 right after the maxval, where one "
+                         "whitespace byte must end the header"));
+}
+
 TEST(MalformedPgm, AHeaderThatIsNotNumbers) {
   EXPECT_TRUE(refused_as("P5\nfour 3\n255\n",
                          "decodes to an image that has 'f' at byte 3 where the width "

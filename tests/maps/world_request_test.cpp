@@ -329,7 +329,10 @@ TEST(RobotMotion, RefusesBadSpeedsAndTurnTimes) {
   json robot = position_robot("r1", 0.3, 0.2);
   robot["speed_m_per_s"] = 0;
   EXPECT_TRUE(only_error(warehouse_request({robot}), "/robots/0/speed_m_per_s",
-                         "must be a number of metres per second, greater than 0 and at most 100, got 0"));
+                         "must be a number of metres per second from 0.001 to 100, got 0"));
+  robot["speed_m_per_s"] = 0.00001;
+  EXPECT_TRUE(only_error(warehouse_request({robot}), "/robots/0/speed_m_per_s",
+                         "must be a number of metres per second from 0.001 to 100, got 1e-05"));
   robot.erase("speed_m_per_s");
   robot["turn_time_s"] = -1.5;
   EXPECT_TRUE(only_error(warehouse_request({robot}), "/robots/0/turn_time_s",
@@ -353,6 +356,19 @@ TEST(WorldMap, CoverageCellsWithinTheLimit) {
                          limits));
   EXPECT_TRUE(only_error(world_request(warehouse_map(0.00001), {position_robot("r1", 0.3, 0.2)}),
                          "/map/coverage_cell_m", "must be a number from 0.0001 to 1000.0, got 1e-05"));
+}
+
+// A map far smaller than one coverage cell has no cell at all; that is the
+// client's to fix, not an internal error.
+TEST(WorldMap, AMapSmallerThanACellIsRefused) {
+  const json map = {
+      {"occupancy",
+       {{"width", 1}, {"height", 1}, {"resolution", 0.0001}, {"origin", {0.0, 0.0, 0.0}}, {"data", {0}}}},
+      {"coverage_cell_m", 1000.0}};
+  EXPECT_TRUE(
+      only_error(world_request(map, {position_robot("r1", 0.0, 0.0)}), "/map/coverage_cell_m",
+                 "makes a coverage grid of 0x0 cells: the whole map spans less than a millionth of one "
+                 "cell; use a smaller coverage_cell_m"));
 }
 
 TEST(WorldMap, UnknownIsAndFrameId) {

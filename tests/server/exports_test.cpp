@@ -116,6 +116,15 @@ TEST_F(Exports, AnUnknownPlanIs404) {
   expect_problem(server_.client().Get("/v1/plans/nosuchplan/export?format=csv"), 404);
 }
 
+// The id is percent-decoded into bytes that are not UTF-8; quoting it back
+// must not turn a 404 into a 500.
+TEST_F(Exports, AnIdThatIsNotUtf8Is404) {
+  auto client = server_.client();
+  expect_problem(client.Get("/v1/plans/%FF%FE/export?format=csv"), 404);
+  expect_problem(client.Get("/v1/plans/%FF%FE"), 404);
+  expect_problem(client.Delete("/v1/plans/%FF%FE"), 404);
+}
+
 TEST_F(Exports, BadQueryParametersAre400WithTheirPath) {
   const std::string id = stored_plan(small_plan_body());
   auto client = server_.client();
