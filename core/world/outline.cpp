@@ -48,26 +48,29 @@ class RegionTracer {
 
   bool used(const Edge& edge) { return (at(edge.from).used >> edge.dir) & 1u; }
 
-  // The ring through `first`. At a corner where two rings of the region
-  // meet, the left-most turn is taken, so each ring keeps to one side of
-  // the pinch and no ring touches itself.
-  LatticeRing trace(const Edge& first) {
-    std::vector<Corner> corners;
-    std::vector<int> dirs;
+  // The rings through `first`. At a corner where the region touches
+  // itself diagonally the left-most turn is taken, so each ring hugs one
+  // cell and two pieces that meet only there get rings of their own. A
+  // walk can still come back to such a corner (a hole or an outer boundary
+  // that meets itself there); it is cut there into simple rings.
+  std::vector<LatticeRing> trace(const Edge& first) {
+    std::vector<Edge> walk;
     Corner v = first.from;
     int d = first.dir;
     do {
       at(v).used |= static_cast<std::uint8_t>(1u << d);
-      corners.push_back(v);
-      dirs.push_back(d);
+      walk.push_back({v, d});
       v = {v.x + kDx[d], v.y + kDy[d]};
       d = next_dir(v, d);
     } while (!(v == first.from && d == first.dir));
-    return turning_only(corners, dirs, first);
+    std::vector<LatticeRing> rings;
+    for (const auto& loop : simple_loops(walk)) rings.push_back(turning_only(loop));
+    return rings;
   }
 
  private:
-  CornerEdges& at(Corner c) { return corners_[static_cast<long long>(c.y) * (cols_ + 1) + c.x]; }
+  long long key(Corner c) const { return static_cast<long long>(c.y) * (cols_ + 1) + c.x; }
+  CornerEdges& at(Corner c) { return corners_[key(c)]; }
 
   int next_dir(Corner v, int arriving) {
     const std::uint8_t out = at(v).out;
@@ -78,13 +81,34 @@ class RegionTracer {
     return arriving;  // unreachable: every boundary corner has a way on
   }
 
-  static LatticeRing turning_only(const std::vector<Corner>& corners, const std::vector<int>& dirs,
-                                  const Edge& first) {
+  // The closed walk cut at every corner it passes twice: a corner seen
+  // again closes the loop since its first visit, which is taken off, so
+  // what is left stays free of repeats. Loops come out in the order they
+  // close; a walk without repeats comes back whole, as it was traced.
+  std::vector<std::vector<Edge>> simple_loops(const std::vector<Edge>& walk) const {
+    std::vector<std::vector<Edge>> loops;
+    std::vector<Edge> open;
+    std::unordered_map<long long, std::size_t> open_at;
+    for (const Edge& edge : walk) {
+      const auto [seen, fresh] = open_at.try_emplace(key(edge.from), open.size());
+      if (!fresh) {
+        const auto start = open.begin() + static_cast<std::ptrdiff_t>(seen->second);
+        for (auto it = start + 1; it != open.end(); ++it) open_at.erase(key(it->from));
+        loops.emplace_back(start, open.end());
+        open.erase(start, open.end());
+      }
+      open.push_back(edge);
+    }
+    loops.push_back(std::move(open));
+    return loops;
+  }
+
+  static LatticeRing turning_only(const std::vector<Edge>& loop) {
     LatticeRing ring;
-    ring.first = first;
-    const std::size_t n = corners.size();
+    ring.first = loop.front();
+    const std::size_t n = loop.size();
     for (std::size_t i = 0; i < n; ++i) {
-      if (dirs[i] != dirs[(i + n - 1) % n]) ring.corners.push_back(corners[i]);
+      if (loop[i].dir != loop[(i + n - 1) % n].dir) ring.corners.push_back(loop[i].from);
     }
     const std::size_t m = ring.corners.size();
     for (std::size_t i = 0; i < m; ++i) {
@@ -177,8 +201,8 @@ std::vector<Polygon2D> region_polygons(const MapFrame& frame, const std::vector<
   std::vector<LatticeRing> holes;
   for (const Edge& edge : edges) {
     if (tracer.used(edge)) continue;
-    LatticeRing ring = tracer.trace(edge);
-    (ring.twice_area > 0 ? outers : holes).push_back(std::move(ring));
+    for (LatticeRing& ring : tracer.trace(edge))
+      (ring.twice_area > 0 ? outers : holes).push_back(std::move(ring));
   }
   std::vector<Polygon2D> polygons;
   polygons.reserve(outers.size());

@@ -20,10 +20,12 @@ struct Polygon2D {
 /// The outlines of the regions of a grid: owner[row * cols + col] names the
 /// region a cell belongs to (0..regions-1) or is negative for none. Each
 /// region comes back as polygons whose union is exactly its cells, with a
-/// corner only where the outline turns. Regions that touch themselves only
-/// at a corner are split there into polygons that share that corner, so
-/// that no ring crosses or touches itself. Throws std::invalid_argument
-/// unless owner holds frame.rows * frame.cols entries.
+/// corner only where the outline turns. No ring crosses or touches itself
+/// (each is an OGC simple ring): regions that touch themselves only at a
+/// corner are split there into polygons that share that corner, and a hole
+/// that meets its outer ring or another hole at a corner is a ring of its
+/// own that shares that corner. Throws std::invalid_argument unless owner
+/// holds frame.rows * frame.cols entries.
 std::vector<std::vector<Polygon2D>> region_outlines(const MapFrame& frame, const std::vector<int>& owner,
                                                     int regions);
 

@@ -1,5 +1,9 @@
 // Sub-area outlines: polygons whose union is exactly a region's cells.
+#include <cmath>
+#include <optional>
 #include <random>
+#include <set>
+#include <utility>
 
 #include "core/world/outline.hpp"
 #include "export_support.hpp"
@@ -18,6 +22,30 @@ std::vector<int> owners(std::string_view ascii, MapFrame& frame) {
     for (char ch : row) owner.push_back(ch == '.' ? -1 : ch - '0');
   }
   return owner;
+}
+
+// OGC simple rings: no corner twice, besides the closing one. Corners are
+// compared after rounding to a micrometre, far below any cell size here.
+::testing::AssertionResult rings_simple(const std::vector<Polygon2D>& polygons) {
+  auto repeated = [](const Ring& ring) -> std::optional<Point2D> {
+    std::set<std::pair<long long, long long>> seen;
+    for (std::size_t i = 0; i + 1 < ring.size(); ++i) {
+      const auto key = std::pair{std::llround(ring[i].x * 1e6), std::llround(ring[i].y * 1e6)};
+      if (!seen.insert(key).second) return ring[i];
+    }
+    return std::nullopt;
+  };
+  for (std::size_t p = 0; p < polygons.size(); ++p) {
+    std::vector<const Ring*> rings{&polygons[p].outer};
+    for (const Ring& hole : polygons[p].holes) rings.push_back(&hole);
+    for (std::size_t k = 0; k < rings.size(); ++k) {
+      if (auto corner = repeated(*rings[k])) {
+        return ::testing::AssertionFailure() << "polygon " << p << (k == 0 ? " outer ring" : " hole")
+                                             << " passes (" << corner->x << ", " << corner->y << ") twice";
+      }
+    }
+  }
+  return ::testing::AssertionSuccess();
 }
 
 // Each cell centre lies in its own region's polygons once and in no
@@ -42,6 +70,7 @@ std::vector<int> owners(std::string_view ascii, MapFrame& frame) {
   }
   for (int r = 0; r < regions; ++r) {
     const auto& polygons = outlines[static_cast<std::size_t>(r)];
+    if (auto simple = rings_simple(polygons); !simple) return simple << " (region " << r << ")";
     const double expected = cells[static_cast<std::size_t>(r)] * frame.cell_m * frame.cell_m;
     if (std::abs(polygons_area(polygons) - expected) > 1e-6)
       return ::testing::AssertionFailure()
@@ -78,6 +107,44 @@ TEST(Outline, SplitsAtADiagonalPinch) {
                             frame);
   const auto outlines = region_outlines(frame, owner, 1);
   EXPECT_EQ(outlines[0].size(), 2u);
+  EXPECT_TRUE(outlines_cover_exactly(frame, owner, 1));
+}
+
+// Region cells diagonal at corner (2, 1), one of them next to a hole: the
+// hole touches the outer ring there instead of being folded into it.
+TEST(Outline, LetsAHoleTouchTheOuterRingAtACorner) {
+  MapFrame frame{1.0, {}, 0, 0};
+  const auto owner = owners(R"(
+000
+0.0
+00.
+)",
+                            frame);
+  const auto outlines = region_outlines(frame, owner, 1);
+  ASSERT_EQ(outlines[0].size(), 1u);
+  const Polygon2D& polygon = outlines[0][0];
+  EXPECT_EQ(polygon.outer.size(), 7u);
+  ASSERT_EQ(polygon.holes.size(), 1u);
+  EXPECT_EQ(polygon.holes[0].size(), 5u);
+  EXPECT_DOUBLE_EQ(signed_area(polygon.outer), 8.0);
+  EXPECT_DOUBLE_EQ(signed_area(polygon.holes[0]), -1.0);
+  EXPECT_TRUE(outlines_cover_exactly(frame, owner, 1));
+}
+
+// Two hole cells diagonal to each other: two holes sharing a corner, not
+// one ring in the shape of an eight.
+TEST(Outline, SplitsAHoleThatTouchesItselfAtACorner) {
+  MapFrame frame{1.0, {}, 0, 0};
+  const auto owner = owners(R"(
+0000
+0.00
+00.0
+0000
+)",
+                            frame);
+  const auto outlines = region_outlines(frame, owner, 1);
+  ASSERT_EQ(outlines[0].size(), 1u);
+  ASSERT_EQ(outlines[0][0].holes.size(), 2u);
   EXPECT_TRUE(outlines_cover_exactly(frame, owner, 1));
 }
 
