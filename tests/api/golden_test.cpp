@@ -17,6 +17,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "tests/support/golden_files.hpp"
+
 #include "api/json_text.hpp"
 #include "api/request.hpp"
 #include "api/response.hpp"
@@ -42,17 +44,7 @@ std::vector<std::string> example_names() {
   return names;
 }
 
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-bool updating() {
-  const char* flag = std::getenv("GRIDSWEEP_UPDATE_GOLDEN");
-  return flag != nullptr && std::string_view(flag) == "1";
-}
+using testing_support::read_text;
 
 json blank_timings(json response) {
   for (const char* key : {"partition_ms", "path_ms", "refine_ms", "total_ms"}) {
@@ -109,7 +101,7 @@ class Golden : public ::testing::TestWithParam<std::string> {};
 TEST_P(Golden, MatchesTheCheckedInResponse) {
   const Outcome outcome = run_example(GetParam());
   const fs::path golden = kExamples / outcome.file;
-  if (updating()) {
+  if (testing_support::updating_golden()) {
     std::ofstream(golden, std::ios::binary) << outcome.text;
     GTEST_SKIP() << "wrote " << golden;
   }

@@ -13,6 +13,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "tests/support/golden_files.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -20,12 +22,7 @@ using nlohmann::json;
 
 const fs::path kExamples = GRIDSWEEP_EXAMPLES_DIR;
 
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using gridsweep::testing_support::read_text;
 
 // A scratch directory per test, so that ctest may run them in parallel.
 class Cli : public ::testing::Test {
@@ -60,7 +57,13 @@ class Cli : public ::testing::Test {
     return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, read_text(out), read_text(err)};
   }
 
-  static std::string quoted(const fs::path& path) { return "'" + path.string() + "'"; }
+  // Appended piece by piece: "'" + ... trips GCC 12's false -Wrestrict.
+  static std::string quoted(const fs::path& path) {
+    std::string out = "'";
+    out += path.string();
+    out += '\'';
+    return out;
+  }
 
  private:
   fs::path dir_;

@@ -14,6 +14,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "tests/support/golden_files.hpp"
+
 #include "api/export/export.hpp"
 
 namespace gridsweep::api {
@@ -23,17 +25,7 @@ namespace fs = std::filesystem;
 
 const fs::path kExamples = GRIDSWEEP_EXAMPLES_DIR;
 
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-bool updating() {
-  const char* flag = std::getenv("GRIDSWEEP_UPDATE_GOLDEN");
-  return flag != nullptr && std::string_view(flag) == "1";
-}
+using testing_support::read_text;
 
 struct GoldenExport {
   std::string example;  ///< docs/examples/NAME.response.json
@@ -66,7 +58,7 @@ TEST_P(GoldenExports, MatchTheCheckedInFile) {
   ASSERT_TRUE(std::holds_alternative<Export>(rendered)) << to_json(std::get<ProblemDetails>(rendered)).dump();
   const std::string& text = std::get<Export>(rendered).body;
   const fs::path file = kExamples / "exports" / golden.file;
-  if (updating()) {
+  if (testing_support::updating_golden()) {
     fs::create_directories(file.parent_path());
     std::ofstream(file, std::ios::binary) << text;
     GTEST_SKIP() << "wrote " << file;

@@ -10,27 +10,15 @@
 #include <vector>
 
 #include "core/world/occupancy.hpp"
+#include "tests/support/drawn_map.hpp"
 
 namespace gridsweep {
 namespace {
 
-std::vector<std::string> lines_of(std::string_view ascii) {
-  std::vector<std::string> lines;
-  std::string line;
-  for (char ch : ascii) {
-    if (ch == '\n') {
-      if (!line.empty()) lines.push_back(line);
-      line.clear();
-    } else {
-      line += ch;
-    }
-  }
-  if (!line.empty()) lines.push_back(line);
-  return lines;
-}
+using testing_support::drawing_rows;
 
 OccupancyRaster raster_of(std::string_view ascii, double resolution, Pose2D origin = {}) {
-  const auto lines = lines_of(ascii);
+  const auto lines = drawing_rows(ascii);
   OccupancyRaster raster{
       static_cast<int>(lines.front().size()), static_cast<int>(lines.size()), resolution, origin, {}};
   // The drawing's first line is the top; the raster's row 0 is the bottom.
@@ -61,7 +49,7 @@ TEST(Resample, OnePixelPerCellKeepsTheMapAndPutsRowZeroOnTop) {
 #...)",
                                 0.05, {1.0, 2.0, 0.3});
   const CoverageMap map = resample(raster, 0.05, false);
-  EXPECT_EQ(drawing(map.grid), lines_of(R"(
+  EXPECT_EQ(drawing(map.grid), drawing_rows(R"(
 .#.#
 ....
 #...)"));
@@ -71,7 +59,7 @@ TEST(Resample, OnePixelPerCellKeepsTheMapAndPutsRowZeroOnTop) {
   EXPECT_DOUBLE_EQ(map.frame.origin.x, 1.0);
   EXPECT_DOUBLE_EQ(map.frame.origin.y, 2.0);
   EXPECT_DOUBLE_EQ(map.frame.origin.yaw, 0.3);
-  EXPECT_EQ(drawing(resample(raster, 0.05, true).grid), lines_of(R"(
+  EXPECT_EQ(drawing(resample(raster, 0.05, true).grid), drawing_rows(R"(
 .#..
 ....
 #...)"));
@@ -84,10 +72,10 @@ TEST(Resample, ACellIsFreeOnlyWhenEveryPixelUnderItIsFree) {
 ......#.
 ........)",
                                 0.1);
-  EXPECT_EQ(drawing(resample(raster, 0.2, false).grid), lines_of(R"(
+  EXPECT_EQ(drawing(resample(raster, 0.2, false).grid), drawing_rows(R"(
 ..#.
 ...#)"));
-  EXPECT_EQ(drawing(resample(raster, 0.2, true).grid), lines_of(R"(
+  EXPECT_EQ(drawing(resample(raster, 0.2, true).grid), drawing_rows(R"(
 ....
 ...#)"));
 }
@@ -101,7 +89,7 @@ TEST(Resample, PartialCellsAtTheEdgesAreBlocked) {
 .....)",
                                 0.1);
   const CoverageMap map = resample(raster, 0.2, false);
-  EXPECT_EQ(drawing(map.grid), lines_of(R"(
+  EXPECT_EQ(drawing(map.grid), drawing_rows(R"(
 ###
 ..#)"));
   EXPECT_EQ(cell_verdict(raster, map.frame, {0, 0}, false), CellVerdict::kPastEdge);
@@ -120,7 +108,7 @@ TEST(Resample, CellsThatAreNotAMultipleOfThePixelShareTheirBorderPixels) {
 ......
 ......)",
                                     0.1);
-  EXPECT_EQ(drawing(resample(inside_one, 0.25, false).grid), lines_of(R"(
+  EXPECT_EQ(drawing(resample(inside_one, 0.25, false).grid), drawing_rows(R"(
 ###
 .##
 ..#)"));
@@ -132,7 +120,7 @@ TEST(Resample, CellsThatAreNotAMultipleOfThePixelShareTheirBorderPixels) {
 ......
 ..#...)",
                                 0.1);
-  EXPECT_EQ(drawing(resample(shared, 0.25, false).grid), lines_of(R"(
+  EXPECT_EQ(drawing(resample(shared, 0.25, false).grid), drawing_rows(R"(
 ###
 ..#
 ###)"));
@@ -148,7 +136,7 @@ TEST(Resample, RoundingDoesNotPutAPixelUnderTheNextCell) {
 .........)",
                                 0.1);
   const CoverageMap map = resample(raster, 0.3, false);
-  EXPECT_EQ(drawing(map.grid), lines_of(R"(
+  EXPECT_EQ(drawing(map.grid), drawing_rows(R"(
 .#.)"));
   EXPECT_EQ(map.frame.cols, 3);
   EXPECT_EQ(map.frame.rows, 1);
@@ -161,7 +149,7 @@ TEST(Resample, CellsSmallerThanAPixelSplitIt) {
 .#
 ..)",
                                 0.2);
-  EXPECT_EQ(drawing(resample(raster, 0.1, false).grid), lines_of(R"(
+  EXPECT_EQ(drawing(resample(raster, 0.1, false).grid), drawing_rows(R"(
 ..##
 ..##
 ....

@@ -10,6 +10,7 @@
 
 #include "core/world/map_frame.hpp"
 #include "map_files.hpp"
+#include "tests/support/drawn_map.hpp"
 
 namespace gridsweep {
 namespace {
@@ -23,17 +24,7 @@ using nlohmann::json;
 // OccupancyGrid data from a drawing, top row first: '.' 0, '#' 100,
 // '?' -1; data keeps row 0 at the bottom.
 json occupancy_data(std::string_view ascii) {
-  std::vector<std::string> lines;
-  std::string line;
-  for (char ch : ascii) {
-    if (ch == '\n') {
-      if (!line.empty()) lines.push_back(line);
-      line.clear();
-    } else {
-      line += ch;
-    }
-  }
-  if (!line.empty()) lines.push_back(line);
+  const std::vector<std::string> lines = testing_support::drawing_rows(ascii);
   json data = json::array();
   for (auto it = lines.rbegin(); it != lines.rend(); ++it) {
     for (char ch : *it) data.push_back(ch == '.' ? 0 : ch == '#' ? 100 : -1);

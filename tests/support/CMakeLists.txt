@@ -1,7 +1,7 @@
 # Helpers every test area shares: the one ASCII map convention
 # (drawn_map.hpp), the free-region walks the generated maps are built on, and
 # the plan invariants as a gtest assertion.
-add_library(gridsweep_test_support STATIC drawn_map.cpp map_regions.cpp plan_checks.cpp)
+add_library(gridsweep_test_support STATIC drawn_map.cpp golden_files.cpp map_regions.cpp plan_checks.cpp)
 target_link_libraries(gridsweep_test_support PUBLIC gridsweep_core GTest::gtest PRIVATE gridsweep_warnings)
 
 add_executable(test_support_test drawn_map_test.cpp map_regions_test.cpp)
