@@ -7,6 +7,8 @@
 #   GRIDSWEEP_SETUP_BUILD=0 ...   install only
 set -euo pipefail
 cd "$(dirname "$0")/.."
+# As in test.sh: a clone at a new path still hits the compiler cache.
+export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$PWD}" CCACHE_NOHASHDIR="${CCACHE_NOHASHDIR:-1}"
 
 # Debian packages: the compiler and libraries, the quality tools (clang's
 # libFuzzer and sanitizer runtimes live in libclang-rt-14-dev), Chromium for

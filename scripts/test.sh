@@ -19,6 +19,9 @@
 # Optional: soak (bench/load/soak.py on build/: RSS, fds, /metrics under load).
 set -uo pipefail
 cd "$(dirname "$0")/.."
+# Paths under the checkout are hashed relative to it, so a clean clone at a
+# new path (as CI makes) still hits the compiler cache of earlier runs.
+export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$PWD}" CCACHE_NOHASHDIR="${CCACHE_NOHASHDIR:-1}"
 source scripts/lib/stages.sh
 source scripts/lib/sources.sh
 
