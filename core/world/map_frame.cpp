@@ -30,14 +30,16 @@ Point2D cell_centre(const MapFrame& frame, Cell cell) {
   return to_map(frame, {x, y});
 }
 
-std::optional<Cell> cell_at(const MapFrame& frame, Point2D point) {
+UnboundedCell unbounded_cell(const MapFrame& frame, Point2D point) {
   const Point2D local = to_local(frame, point);
-  const double col = std::floor(local.x / frame.cell_m);
-  const double row_from_bottom = std::floor(local.y / frame.cell_m);
-  if (!std::isfinite(col) || !std::isfinite(row_from_bottom)) return std::nullopt;
-  if (col < 0 || col >= frame.cols || row_from_bottom < 0 || row_from_bottom >= frame.rows)
-    return std::nullopt;
-  return Cell{frame.rows - 1 - static_cast<int>(row_from_bottom), static_cast<int>(col)};
+  return {frame.rows - 1 - std::floor(local.y / frame.cell_m), std::floor(local.x / frame.cell_m)};
+}
+
+std::optional<Cell> cell_at(const MapFrame& frame, Point2D point) {
+  const UnboundedCell cell = unbounded_cell(frame, point);
+  if (!std::isfinite(cell.row) || !std::isfinite(cell.col)) return std::nullopt;
+  if (cell.row < 0 || cell.row >= frame.rows || cell.col < 0 || cell.col >= frame.cols) return std::nullopt;
+  return Cell{static_cast<int>(cell.row), static_cast<int>(cell.col)};
 }
 
 double heading(const MapFrame& frame, Cell from, Cell to) {

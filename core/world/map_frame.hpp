@@ -33,6 +33,15 @@ struct MapFrame {
 /// The centre of a coverage cell in the map frame.
 Point2D cell_centre(const MapFrame& frame, Cell cell);
 
+/// The (row, col) a point would have on a coverage grid without bounds:
+/// cell_at()'s answer when the point lies inside, and a name for where it
+/// lies when it does not.
+struct UnboundedCell {
+  double row = 0;
+  double col = 0;
+};
+UnboundedCell unbounded_cell(const MapFrame& frame, Point2D point);
+
 /// The coverage cell a point lies in, or nothing when it lies outside the
 /// grid. Points on a shared edge belong to the cell above and to the right,
 /// so that every point has exactly one cell.

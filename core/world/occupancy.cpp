@@ -103,15 +103,4 @@ CoverageMap resample(const OccupancyRaster& raster, double cell_m, bool unknown_
   return {Grid(frame.rows, frame.cols, std::move(blocked)), frame};
 }
 
-UnboundedCell unbounded_cell(const MapFrame& frame, Point2D point) {
-  // The inverse of map_frame.cpp's placement: undo the origin's pose.
-  const double c = std::cos(frame.origin.yaw);
-  const double s = std::sin(frame.origin.yaw);
-  const double dx = point.x - frame.origin.x;
-  const double dy = point.y - frame.origin.y;
-  const double local_x = c * dx + s * dy;
-  const double local_y = -s * dx + c * dy;
-  return {frame.rows - 1 - std::floor(local_y / frame.cell_m), std::floor(local_x / frame.cell_m)};
-}
-
 }  // namespace gridsweep

@@ -66,13 +66,4 @@ CoverageMap resample(const OccupancyRaster& raster, double cell_m, bool unknown_
 CellVerdict cell_verdict(const OccupancyRaster& raster, const MapFrame& frame, Cell cell,
                          bool unknown_is_free);
 
-/// The (row, col) a point would have on a coverage grid without bounds:
-/// cell_at()'s answer when the point lies inside, and a name for where it
-/// lies when it does not.
-struct UnboundedCell {
-  double row = 0;
-  double col = 0;
-};
-UnboundedCell unbounded_cell(const MapFrame& frame, Point2D point);
-
 }  // namespace gridsweep
