@@ -13,6 +13,7 @@
 #include "api/request.hpp"
 #include "api/response.hpp"
 #include "core/planner.hpp"
+#include "tests/support/map_regions.hpp"
 
 namespace gridsweep::api::testing {
 
@@ -130,7 +131,7 @@ inline std::vector<RobotAt> seeded_robots(std::string_view ascii, int count, uns
   std::shuffle(cells.begin(), cells.end(), engine);
   std::vector<RobotAt> robots;
   for (int i = 0; i < count && i < static_cast<int>(cells.size()); ++i) {
-    robots.push_back({"r" + std::to_string(i + 1), cells[static_cast<std::size_t>(i)],
+    robots.push_back({testing_support::numbered_robot_id(i + 1), cells[static_cast<std::size_t>(i)],
                       i % 2 == 0 ? std::optional<double>(0.5 + 0.25 * i) : std::nullopt, 0.75 * i});
   }
   return robots;

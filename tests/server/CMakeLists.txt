@@ -11,7 +11,7 @@ add_executable(server_tests
   lifecycle_test.cpp
   hardening_test.cpp
   exports_test.cpp)
-target_link_libraries(server_tests PRIVATE gridsweep_server GTest::gtest_main gridsweep_warnings)
+target_link_libraries(server_tests PRIVATE gridsweep_server gridsweep_test_support GTest::gtest_main gridsweep_warnings)
 if(TARGET gridsweep)
   add_dependencies(server_tests gridsweep)
   target_compile_definitions(server_tests PRIVATE GRIDSWEEP_BINARY="$<TARGET_FILE:gridsweep>")

@@ -14,6 +14,7 @@
 #include <stdexcept>
 
 #include "api/openapi.hpp"
+#include "tests/support/map_regions.hpp"
 
 namespace gridsweep::server::testing {
 
@@ -157,10 +158,8 @@ std::string plan_body(const std::vector<std::string>& rows, const std::vector<st
                       const json& options) {
   json robots = json::array();
   for (std::size_t i = 0; i < starts.size(); ++i) {
-    // Appended, not "r" + ...: GCC 12 warns falsely (-Wrestrict) on that.
-    std::string id = "r";
-    id += std::to_string(i + 1);
-    robots.push_back({{"id", id}, {"start", {starts[i].first, starts[i].second}}});
+    robots.push_back({{"id", testing_support::numbered_robot_id(static_cast<int>(i) + 1)},
+                      {"start", {starts[i].first, starts[i].second}}});
   }
   json body = {{"map", {{"rows", rows.size()}, {"cols", rows.front().size()}, {"cells", rows}}},
                {"robots", robots}};
