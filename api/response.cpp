@@ -5,7 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "api/export/rounding.hpp"
+#include "api/rounding.hpp"
 #include "core/world/waypoints.hpp"
 
 namespace gridsweep::api {
@@ -14,8 +14,6 @@ namespace {
 
 using nlohmann::json;
 
-// Rounded figures keep the bytes stable across platforms and readable.
-double rounded(double value, double scale) { return std::round(value * scale) / scale; }
 double ratio4(double value) { return rounded(value, 1e4); }
 double ms3(double value) { return rounded(value, 1e3); }
 

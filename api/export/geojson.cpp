@@ -3,7 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "api/export/formats.hpp"
-#include "api/export/rounding.hpp"
+#include "api/rounding.hpp"
 #include "core/world/outline.hpp"
 
 namespace gridsweep::api {

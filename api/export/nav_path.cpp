@@ -4,7 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "api/export/formats.hpp"
-#include "api/export/rounding.hpp"
+#include "api/rounding.hpp"
 
 namespace gridsweep::api {
 
