@@ -7,6 +7,7 @@
 #include "core/coverage/istc.hpp"
 #include "core/metrics.hpp"
 #include "core/refine/local_area.hpp"
+#include "core/refine/walk_polish.hpp"
 
 namespace gridsweep::refine_detail {
 
@@ -254,6 +255,13 @@ std::vector<int> istc_local(const LocalArea& area) {
   return out;
 }
 
+std::vector<int> to_local(const LocalArea& area, const CoveragePath& path) {
+  std::vector<int> out;
+  out.reserve(path.cells.size());
+  for (const Cell c : path.cells) out.push_back(area.grid.index(Cell{c.row - area.row0, c.col - area.col0}));
+  return out;
+}
+
 CoveragePath to_global(const LocalArea& area, const std::vector<int>& local) {
   CoveragePath path;
   path.cells.reserve(local.size());
@@ -368,6 +376,16 @@ CoveragePath plan_area_path(const Grid& grid, const std::vector<int>& cells, int
     if (first_parity && ((any && effort.walks) || kind == Kind::kRotationWalk)) {
       offer(area, RotationWalk(area, 0.5, 2).run(), PathVariant{parity, -1, Kind::kRotationWalk});
     }
+  }
+  constexpr double kEps = 1e-9;
+  const bool fits = effort.turns_within > 0.0 && best_cost.time <= effort.turns_within + kEps;
+  if (effort.polish_kicks >= 0 && !best.cells.empty() && !fits) {
+    const LocalArea area = crop(grid, cells, start, 0, 0);
+    const int target = effort.turns_within > 0.0 ? static_cast<int>(effort.turns_within * speed + kEps) : 0;
+    offer(area,
+          polish_walk(area, to_local(area, best),
+                      PolishEffort{effort.polish_kicks, effort.polish_seed, target}),
+          best_variant);
   }
   if (chosen != nullptr) *chosen = best_variant;
   return best;

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include "core/coverage/coverage_path.hpp"
@@ -45,6 +46,10 @@ struct PathEffort {
   /// When above 0, a path that finishes within this time wins by fewer
   /// turns: robots that do not finish last can turn less for free.
   double turns_within = 0.0;
+  /// When 0 or more, the best path is then shortened by walk_polish with
+  /// this many kicks (seeded by polish_seed).
+  int polish_kicks = -1;
+  std::uint64_t polish_seed = 1;
 };
 
 /// better(), except that below `turns_within` (when above 0) turns come first.

@@ -1,0 +1,325 @@
+#include "core/refine/walk_polish.hpp"
+
+#include <algorithm>
+#include <array>
+#include <limits>
+
+namespace gridsweep::refine_detail {
+
+namespace {
+
+/// Cities each city keeps as move partners: the nearest by walking
+/// distance. Gains only come from replacing a link longer than one step,
+/// and the cities such a link can be swapped towards are close by.
+constexpr int kNearest = 10;
+/// A kick swaps two neighbouring stretches of at most this many cities, so
+/// the descent after it repairs a small region instead of the whole tour.
+constexpr int kKickWindow = 30;
+constexpr int kMaxSegment = 3;
+
+/// A deterministic generator of its own, so walks do not depend on the
+/// standard library's distributions.
+class SplitMix {
+ public:
+  explicit SplitMix(std::uint64_t seed) : state_(seed) {}
+  int below(int n) {
+    state_ += 0x9E3779B97F4A7C15ULL;
+    std::uint64_t z = state_;
+    z = (z ^ (z >> 30U)) * 0xBF58476D1CE4E5B9ULL;
+    z = (z ^ (z >> 27U)) * 0x94D049BB133111EBULL;
+    z ^= z >> 31U;
+    return static_cast<int>(z % static_cast<std::uint64_t>(n));
+  }
+
+ private:
+  std::uint64_t state_;
+};
+
+/// A change of the tour and what it saves; delta < 0 shortens it.
+struct TourMove {
+  enum class Kind { kNone, kReverse, kShift };
+  Kind kind = Kind::kNone;
+  int delta = 0;
+  int from = 0;  ///< kReverse: first position reversed; kShift: first of the segment
+  int to = 0;    ///< kReverse: last position reversed; kShift: insert after this position
+  int length = 0;
+  bool reversed = false;
+};
+
+class WalkPolisher {
+ public:
+  explicit WalkPolisher(const LocalArea& area) : area_(area), n_(static_cast<int>(area.cells.size())) {
+    city_of_.assign(static_cast<std::size_t>(area.grid.size()), -1);
+    for (int k = 0; k < n_; ++k)
+      city_of_[static_cast<std::size_t>(area.cells[static_cast<std::size_t>(k)])] = k;
+    measure_distances();
+  }
+
+  /// The walk's first-visit order; false when the walk misses a cell or
+  /// the area is not connected.
+  bool take(const std::vector<int>& walk) {
+    if (std::find(dist_.begin(), dist_.begin() + n_, std::numeric_limits<std::uint16_t>::max()) !=
+        dist_.begin() + n_)
+      return false;
+    std::vector<char> seen(static_cast<std::size_t>(n_), 0);
+    order_.clear();
+    for (int cell : walk) {
+      const int c = city_of_[static_cast<std::size_t>(cell)];
+      if (c < 0) return false;
+      if (seen[static_cast<std::size_t>(c)] == 0) {
+        seen[static_cast<std::size_t>(c)] = 1;
+        order_.push_back(c);
+      }
+    }
+    if (static_cast<int>(order_.size()) != n_) return false;
+    reindex();
+    return true;
+  }
+
+  void descend(int target) {
+    for (bool improved = true; improved;) {
+      improved = false;
+      for (int i = 0; i + 1 < n_; ++i) {
+        if (length() <= target) return;
+        if (link(i) <= 1) continue;
+        const TourMove move = best_move_at(i);
+        if (move.delta < 0) {
+          apply(move);
+          improved = true;
+        }
+      }
+    }
+  }
+
+  void search(const PolishEffort& effort) {
+    descend(effort.target_length);
+    if (n_ < 4) return;
+    SplitMix rng(effort.seed);
+    std::vector<int> best = order_;
+    int best_cost = cost_;
+    for (int kick = 0; kick < effort.kicks && length() > effort.target_length; ++kick) {
+      double_bridge(rng);
+      descend(effort.target_length);
+      if (cost_ <= best_cost) {
+        best = order_;
+        best_cost = cost_;
+      } else {
+        order_ = best;
+        reindex();
+      }
+    }
+  }
+
+  int length() const { return cost_ + 1; }
+
+  /// The order joined by shortest paths, each going straight on where it
+  /// can, so the joins add few turns.
+  std::vector<int> walk() const {
+    std::vector<int> out{cell(order_[0])};
+    for (int k = 1; k < n_; ++k) {
+      const int target = order_[static_cast<std::size_t>(k)];
+      while (city_of_[static_cast<std::size_t>(out.back())] != target)
+        out.push_back(step_towards(out, target));
+    }
+    return out;
+  }
+
+ private:
+  int cell(int city) const { return area_.cells[static_cast<std::size_t>(city)]; }
+  int d(int a, int b) const { return dist_[static_cast<std::size_t>(a) * static_cast<std::size_t>(n_) + b]; }
+  int at(int position) const { return order_[static_cast<std::size_t>(position)]; }
+  int position(int city) const { return pos_[static_cast<std::size_t>(city)]; }
+  int link(int i) const { return d(at(i), at(i + 1)); }
+  /// Distance from position i's city to position j's, 0 past the end (an
+  /// open tour ends anywhere).
+  int link_to(int i, int j) const { return j < n_ ? d(at(i), at(j)) : 0; }
+
+  void measure_distances() {
+    dist_.assign(static_cast<std::size_t>(n_) * static_cast<std::size_t>(n_),
+                 std::numeric_limits<std::uint16_t>::max());
+    near_.assign(static_cast<std::size_t>(n_) * kNearest, -1);
+    std::vector<int> queue;
+    std::array<int, 4> next{};
+    for (int source = 0; source < n_; ++source) {
+      std::uint16_t* row = &dist_[static_cast<std::size_t>(source) * static_cast<std::size_t>(n_)];
+      queue.assign(1, source);
+      row[source] = 0;
+      int listed = 0;
+      for (std::size_t h = 0; h < queue.size(); ++h) {
+        const int c = queue[h];
+        if (h > 0 && listed < kNearest) near_[static_cast<std::size_t>(source) * kNearest + listed++] = c;
+        const int count = area_.grid.free_neighbours(cell(c), next);
+        for (int k = 0; k < count; ++k) {
+          const int j = city_of_[static_cast<std::size_t>(next[static_cast<std::size_t>(k)])];
+          if (j >= 0 && row[j] == std::numeric_limits<std::uint16_t>::max()) {
+            row[j] = static_cast<std::uint16_t>(row[c] + 1);
+            queue.push_back(j);
+          }
+        }
+      }
+    }
+  }
+
+  void reindex() {
+    pos_.resize(static_cast<std::size_t>(n_));
+    cost_ = 0;
+    for (int k = 0; k < n_; ++k) {
+      pos_[static_cast<std::size_t>(at(k))] = k;
+      if (k + 1 < n_) cost_ += link(k);
+    }
+  }
+
+  void reindex(int from, int to) {
+    for (int k = from; k <= to; ++k) pos_[static_cast<std::size_t>(at(k))] = k;
+  }
+
+  /// Reversing positions x..y (1 <= x < y).
+  TourMove reversal(int x, int y) const {
+    TourMove m{TourMove::Kind::kReverse, 0, x, y, 0, false};
+    m.delta = d(at(x - 1), at(y)) + link_to(x, y + 1) - link(x - 1) - link_to(y, y + 1);
+    return m;
+  }
+
+  /// Moving positions s..s+len-1 (s >= 1) to after position k, outside them.
+  TourMove shift(int s, int len, int k, bool reversed) const {
+    TourMove m{TourMove::Kind::kShift, 0, s, k, len, reversed};
+    const int e = s + len - 1;
+    const int removed = link(s - 1) + link_to(e, e + 1) - link_to(s - 1, e + 1);
+    const int first = reversed ? at(e) : at(s);
+    const int last = reversed ? at(s) : at(e);
+    const int v = k + 1 < n_ ? at(k + 1) : -1;
+    const int added = d(at(k), first) + (v >= 0 ? d(last, v) - d(at(k), v) : 0);
+    m.delta = added - removed;
+    return m;
+  }
+
+  static void keep_better(TourMove& best, const TourMove& m) {
+    if (m.delta < best.delta) best = m;
+  }
+
+  void shifts_next_to(TourMove& best, int s, int len, int city) const {
+    const int e = s + len - 1;
+    const int k = position(city);
+    for (const int after : {k, k - 1}) {
+      if (after < 0 || (after >= s - 1 && after <= e)) continue;
+      keep_better(best, shift(s, len, after, false));
+      keep_better(best, shift(s, len, after, true));
+    }
+  }
+
+  const int* near(int city) const { return &near_[static_cast<std::size_t>(city) * kNearest]; }
+
+  /// The best 2-opt or Or-opt move that removes the link from position i
+  /// to i + 1, with partners among the near cities of its two ends.
+  TourMove best_move_at(int i) const {
+    TourMove best;
+    const int a = at(i);
+    const int b = at(i + 1);
+    for (int m = 0; m < kNearest && near(a)[m] >= 0; ++m) {
+      const int j = position(near(a)[m]);
+      if (j > i + 1) keep_better(best, reversal(i + 1, j));
+      if (j + 1 < i) keep_better(best, reversal(j + 1, i));
+    }
+    for (int m = 0; m < kNearest && near(b)[m] >= 0; ++m) {
+      const int j = position(near(b)[m]);
+      if (j >= 1 && j < i) keep_better(best, reversal(j, i));
+      if (j > i + 2) keep_better(best, reversal(i + 1, j - 1));
+    }
+    for (int len = 1; len <= kMaxSegment; ++len) {
+      // The stretch after the link, and the one before it, moved elsewhere.
+      if (i + len < n_) {
+        for (int m = 0; m < kNearest && near(b)[m] >= 0; ++m) shifts_next_to(best, i + 1, len, near(b)[m]);
+        for (int m = 0; m < kNearest && near(at(i + len))[m] >= 0; ++m)
+          shifts_next_to(best, i + 1, len, near(at(i + len))[m]);
+      }
+      if (i - len + 1 >= 1) {
+        for (int m = 0; m < kNearest && near(a)[m] >= 0; ++m)
+          shifts_next_to(best, i - len + 1, len, near(a)[m]);
+      }
+      // A stretch near a moved into the gap.
+      for (int m = 0; m < kNearest && near(a)[m] >= 0; ++m) {
+        const int j = position(near(a)[m]);
+        for (const int s : {j, j - len + 1}) {
+          if (s < 1 || s + len - 1 >= n_ || (i >= s && i <= s + len - 1) ||
+              (i + 1 >= s && i + 1 <= s + len - 1))
+            continue;
+          keep_better(best, shift(s, len, i, false));
+          keep_better(best, shift(s, len, i, true));
+        }
+      }
+    }
+    return best;
+  }
+
+  void apply(const TourMove& m) {
+    cost_ += m.delta;
+    auto begin = order_.begin();
+    if (m.kind == TourMove::Kind::kReverse) {
+      std::reverse(begin + m.from, begin + m.to + 1);
+      reindex(m.from, m.to);
+      return;
+    }
+    const int s = m.from;
+    const int e = s + m.length - 1;
+    if (m.to > e) {
+      std::rotate(begin + s, begin + e + 1, begin + m.to + 1);
+      if (m.reversed) std::reverse(begin + m.to - m.length + 1, begin + m.to + 1);
+      reindex(s, m.to);
+    } else {
+      std::rotate(begin + m.to + 1, begin + s, begin + e + 1);
+      if (m.reversed) std::reverse(begin + m.to + 1, begin + m.to + 1 + m.length);
+      reindex(m.to + 1, e);
+    }
+  }
+
+  /// Swaps two neighbouring stretches of the tour (the double bridge, kept
+  /// local), which 2-opt and Or-opt cannot undo in one move.
+  void double_bridge(SplitMix& rng) {
+    const int p1 = 1 + rng.below(n_ - 2);
+    const int p2 = std::min(n_ - 1, p1 + 1 + rng.below(kKickWindow));
+    const int p3 = std::min(n_, p2 + 1 + rng.below(kKickWindow));
+    if (p2 >= p3) return;
+    std::rotate(order_.begin() + p1, order_.begin() + p2, order_.begin() + p3);
+    reindex();
+  }
+
+  int step_towards(const std::vector<int>& walk, int target) const {
+    const int here = walk.back();
+    const int heading = walk.size() >= 2 ? here - walk[walk.size() - 2] : 0;
+    const int remaining = d(city_of_[static_cast<std::size_t>(here)], target);
+    std::array<int, 4> next{};
+    const int count = area_.grid.free_neighbours(here, next);
+    int chosen = -1;
+    for (int k = 0; k < count; ++k) {
+      const int j = next[static_cast<std::size_t>(k)];
+      const int city = city_of_[static_cast<std::size_t>(j)];
+      if (city < 0 || d(city, target) != remaining - 1) continue;
+      if (chosen < 0 || j - here == heading) chosen = j;
+    }
+    return chosen;
+  }
+
+  const LocalArea& area_;
+  int n_;
+  std::vector<int> city_of_;
+  std::vector<std::uint16_t> dist_;
+  std::vector<int> near_;
+  std::vector<int> order_;
+  std::vector<int> pos_;
+  int cost_ = 0;
+};
+
+}  // namespace
+
+std::vector<int> polish_walk(const LocalArea& area, const std::vector<int>& walk,
+                             const PolishEffort& effort) {
+  const int n = static_cast<int>(area.cells.size());
+  if (n < 3 || n > kMaxPolishCells || walk.empty() || walk.front() != area.start) return walk;
+  WalkPolisher polisher(area);
+  if (!polisher.take(walk)) return walk;
+  polisher.search(effort);
+  if (polisher.length() >= static_cast<int>(walk.size())) return walk;
+  return polisher.walk();
+}
+
+}  // namespace gridsweep::refine_detail

@@ -1,0 +1,154 @@
+// The iterated local search that shortens covering walks.
+#include "core/refine/walk_polish.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cstdlib>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "core/refine/area_path.hpp"
+#include "tests/support/map_regions.hpp"
+
+namespace gridsweep {
+namespace {
+
+using refine_detail::crop;
+using refine_detail::LocalArea;
+using refine_detail::polish_walk;
+using refine_detail::PolishEffort;
+
+/// The largest region of a random grid with about `blocked` percent
+/// obstacles, as a local area from its first cell.
+LocalArea random_area(std::uint64_t seed, int rows, int cols, int blocked) {
+  std::mt19937_64 rng(seed);
+  std::vector<bool> obstacle(static_cast<std::size_t>(rows * cols));
+  for (std::size_t i = 0; i < obstacle.size(); ++i) obstacle[i] = static_cast<int>(rng() % 100) < blocked;
+  const Grid grid(rows, cols, obstacle);
+  const std::vector<int> region = testing_support::largest_free_region(grid);
+  std::vector<int> cells = region;
+  std::sort(cells.begin(), cells.end());
+  return crop(grid, cells, region.front(), 0, 0);
+}
+
+/// A poor covering walk to start from: the breadth-first order of the
+/// cells, each reached from the last by a shortest path.
+std::vector<int> breadth_first_walk(const LocalArea& area) {
+  const std::vector<int> order = testing_support::free_region_walk(area.grid, area.start);
+  std::vector<int> walk{order.front()};
+  for (std::size_t k = 1; k < order.size(); ++k) {
+    // The shortest path from the walk's end to the next cell: a BFS back
+    // from that cell.
+    std::vector<int> parent(static_cast<std::size_t>(area.grid.size()), -1);
+    std::vector<int> queue{order[k]};
+    parent[static_cast<std::size_t>(order[k])] = order[k];
+    std::array<int, 4> next{};
+    for (std::size_t h = 0; h < queue.size() && parent[static_cast<std::size_t>(walk.back())] < 0; ++h) {
+      const int n = area.grid.free_neighbours(queue[h], next);
+      for (int m = 0; m < n; ++m) {
+        const int j = next[static_cast<std::size_t>(m)];
+        if (parent[static_cast<std::size_t>(j)] < 0) {
+          parent[static_cast<std::size_t>(j)] = queue[h];
+          queue.push_back(j);
+        }
+      }
+    }
+    for (int c = walk.back(); c != order[k];) {
+      c = parent[static_cast<std::size_t>(c)];
+      walk.push_back(c);
+    }
+  }
+  return walk;
+}
+
+bool adjacent(const Grid& grid, int a, int b) {
+  const Cell x = grid.cell(a);
+  const Cell y = grid.cell(b);
+  return std::abs(x.row - y.row) + std::abs(x.col - y.col) == 1;
+}
+
+void expect_covering_walk(const LocalArea& area, const std::vector<int>& walk, const std::string& label) {
+  ASSERT_FALSE(walk.empty()) << label;
+  EXPECT_EQ(walk.front(), area.start) << label;
+  std::vector<char> seen(static_cast<std::size_t>(area.grid.size()), 0);
+  for (std::size_t k = 0; k < walk.size(); ++k) {
+    ASSERT_TRUE(area.grid.is_free(area.grid.cell(walk[k]))) << label << " step " << k;
+    if (k > 0) {
+      ASSERT_TRUE(adjacent(area.grid, walk[k - 1], walk[k])) << label << " step " << k;
+    }
+    seen[static_cast<std::size_t>(walk[k])] = 1;
+  }
+  for (int c : area.cells) EXPECT_EQ(seen[static_cast<std::size_t>(c)], 1) << label << " misses " << c;
+}
+
+TEST(WalkPolish, KeepsCoveringWalksValidAndNeverLonger) {
+  int shortened = 0;
+  for (std::uint64_t seed = 1; seed <= 60; ++seed) {
+    const LocalArea area = random_area(seed, 8 + static_cast<int>(seed % 17), 8 + static_cast<int>(seed % 13),
+                                       static_cast<int>(seed % 35));
+    const std::vector<int> start_walk = breadth_first_walk(area);
+    const std::string label = "seed " + std::to_string(seed);
+    expect_covering_walk(area, start_walk, label + " (input)");
+    const std::vector<int> polished = polish_walk(area, start_walk, PolishEffort{50, seed, 0});
+    expect_covering_walk(area, polished, label);
+    EXPECT_LE(polished.size(), start_walk.size()) << label;
+    if (polished.size() < start_walk.size()) ++shortened;
+  }
+  // A breadth-first order jumps back and forth across the area, so nearly
+  // every walk has slack to take out.
+  EXPECT_GE(shortened, 50);
+}
+
+TEST(WalkPolish, SameSeedSameWalk) {
+  const LocalArea area = random_area(11, 20, 20, 20);
+  const std::vector<int> walk = breadth_first_walk(area);
+  EXPECT_EQ(polish_walk(area, walk, PolishEffort{100, 5, 0}),
+            polish_walk(area, walk, PolishEffort{100, 5, 0}));
+}
+
+TEST(WalkPolish, MoreKicksNeverLonger) {
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    const LocalArea area = random_area(seed, 16, 16, 25);
+    const std::vector<int> walk = breadth_first_walk(area);
+    const std::size_t descent_only = polish_walk(area, walk, PolishEffort{0, seed, 0}).size();
+    EXPECT_LE(polish_walk(area, walk, PolishEffort{200, seed, 0}).size(), descent_only) << "seed " << seed;
+  }
+}
+
+TEST(WalkPolish, StopsOnceTheTargetIsReached) {
+  const LocalArea area = random_area(3, 20, 20, 20);
+  const std::vector<int> walk = breadth_first_walk(area);
+  const std::size_t shortest = polish_walk(area, walk, PolishEffort{200, 1, 0}).size();
+  ASSERT_LT(shortest + 20, walk.size());
+  const int target = static_cast<int>(walk.size()) - 10;
+  const std::vector<int> enough = polish_walk(area, walk, PolishEffort{200, 1, target});
+  expect_covering_walk(area, enough, "target");
+  EXPECT_LE(static_cast<int>(enough.size()), target);
+  EXPECT_GT(enough.size(), shortest);
+}
+
+TEST(WalkPolish, HamiltonianRectangleNeedsNoRevisit) {
+  const Grid grid(6, 9, std::vector<bool>(54, false));
+  std::vector<int> cells(54);
+  for (int i = 0; i < 54; ++i) cells[static_cast<std::size_t>(i)] = i;
+  const LocalArea area = crop(grid, cells, 0, 0, 0);
+  const std::vector<int> polished = polish_walk(area, breadth_first_walk(area), PolishEffort{300, 2, 0});
+  expect_covering_walk(area, polished, "6x9");
+  EXPECT_EQ(polished.size(), 54U);
+}
+
+TEST(WalkPolish, TinyAndForeignWalksComeBackAsGiven) {
+  const Grid grid(1, 2, std::vector<bool>(2, false));
+  const LocalArea two = crop(grid, {0, 1}, 0, 0, 0);
+  const std::vector<int> walk{two.start, two.start == 0 ? 1 : 0};
+  EXPECT_EQ(polish_walk(two, walk, PolishEffort{10, 1, 0}), walk);
+  const LocalArea area = random_area(4, 10, 10, 10);
+  const std::vector<int> missing_cells{area.start};
+  EXPECT_EQ(polish_walk(area, missing_cells, PolishEffort{10, 1, 0}), missing_cells);
+}
+
+}  // namespace
+}  // namespace gridsweep
