@@ -30,6 +30,12 @@ constexpr int kAutoIterationsPerRobot = 150;
 constexpr double kAutoCellsReplanned = 4.0e6;
 /// Perturbations tried after the balancing converges, per robot.
 constexpr int kKicksPerRobot = 2;
+/// A chain's far end must finish sooner than its near end by at least this
+/// many cells' worth (blocks of four when the search keeps blocks whole).
+constexpr double kChainGapCells = 1.0;
+constexpr int kChainSeedTries = 4;
+/// Kicks of the iterated local search that shortens each final path.
+constexpr int kPolishKicks = 300;
 
 int auto_budget(const Problem& problem) {
   const int n = problem.robot_count();
@@ -117,6 +123,7 @@ class Refiner {
     }
     State& best = squared.beats(given) && !squared.cost.empty() ? squared : given;
     improve_paths(best, PathEffort{{-1, -1, PathVariant::Kind::kAny}, true});
+    polish_latest(best);
     turn_less(best);
     stats_.end_objective = best.objective();
     Plan out = original;
@@ -134,6 +141,7 @@ class Refiner {
  private:
   double speed(int r) const { return problem_.robots()[static_cast<std::size_t>(r)].speed; }
   int robots() const { return problem_.robot_count(); }
+  std::uint64_t polish_seed(int r) const { return options_.seed + static_cast<std::uint64_t>(r); }
   static double time_of(const State& s, int r) { return s.cost[static_cast<std::size_t>(r)].time; }
 
   State from_plan(const Plan& plan) const {
@@ -185,6 +193,34 @@ class Refiner {
     }
   }
 
+  /// The latest robot's path is shortened by an iterated local search,
+  /// then the next latest one's, until the latest robot is one already
+  /// polished: the others finish sooner anyway, and keep paths that turn
+  /// less.
+  void polish_latest(State& s) {
+    polished_.assign(static_cast<std::size_t>(robots()), 0);
+    for (;;) {
+      if (out_of_budget()) return;
+      int r = 0;
+      for (int q = 1; q < robots(); ++q) {
+        if (time_of(s, q) > time_of(s, r)) r = q;
+      }
+      const auto i = static_cast<std::size_t>(r);
+      if (polished_[i] != 0) return;
+      polished_[i] = 1;
+      ++stats_.iterations;
+      const PathEffort effort{{-1, -1, PathVariant::Kind::kAny}, true, 0.0, kPolishKicks, polish_seed(r)};
+      CoveragePath path = plan_area_path(grid_, s.cells[i], problem_.start_index(r), options_.turn_cost,
+                                         speed(r), effort, &s.variant[i]);
+      const PathCost cost = cost_of(path, options_.turn_cost, speed(r));
+      if (better(cost, s.cost[i])) {
+        s.paths[i] = std::move(path);
+        s.cost[i] = cost;
+        ++stats_.accepted;
+      }
+    }
+  }
+
   /// The makespan is set by the robot that finishes last; every other
   /// robot takes the path that turns least among those that finish by then.
   void turn_less(State& s) {
@@ -193,7 +229,13 @@ class Refiner {
       if (out_of_budget()) return;
       ++stats_.iterations;
       const auto i = static_cast<std::size_t>(r);
-      PathEffort effort{{-1, -1, PathVariant::Kind::kAny}, true, makespan};
+      // A robot whose path only polishing made short enough may find a
+      // walk polished no further than needed, which turns less.
+      const PathEffort effort{{-1, -1, PathVariant::Kind::kAny},
+                              true,
+                              makespan,
+                              polished_[i] ? kPolishKicks : -1,
+                              polish_seed(r)};
       CoveragePath path = plan_area_path(grid_, s.cells[i], problem_.start_index(r), options_.turn_cost,
                                          speed(r), effort, &s.variant[i]);
       const PathCost cost = cost_of(path, options_.turn_cost, speed(r));
@@ -381,6 +423,8 @@ class Refiner {
           if (out_of_budget()) return;
         }
         if (out_of_budget()) return;
+        if (!moved && balance_along_chain(s, a)) moved = true;
+        if (out_of_budget()) return;
       }
       if (!moved) return;
     }
@@ -416,6 +460,91 @@ class Refiner {
     return false;
   }
 
+  /// When every neighbour of a finishes nearly as late as a, no pair move
+  /// helps: cells then move along a chain a -> b1 -> ... -> c of adjacent
+  /// sub-areas to one that finishes clearly sooner, each robot on it giving
+  /// about as much as it gets. Kept when every robot on the chain finishes
+  /// sooner than a did, so the makespan never rises.
+  bool balance_along_chain(State& s, int a) {
+    const std::vector<int> chain = chain_to_sooner(s, a);
+    if (chain.size() < 3) return false;
+    for (int k = transfer_estimate(s, a, chain.back()); k >= 1; k /= 2) {
+      if (out_of_budget()) return false;
+      const bool blob = std::uniform_int_distribution<int>(0, 1)(rng_) == 1;
+      std::optional<State> next = hand_along(s, chain, k, blob);
+      if (!next) return false;
+      stats_.iterations += static_cast<int>(chain.size() / 2);
+      double after = 0.0;
+      for (int r : chain) after = std::max(after, time_of(*next, r));
+      if (after < time_of(s, a) - kEps) {
+        ++stats_.accepted;
+        s = std::move(*next);
+        return true;
+      }
+    }
+    return false;
+  }
+
+  /// The fewest-hops chain from a, through robots that finish sooner than
+  /// a, to one that finishes sooner by more than a block's worth of a's
+  /// time; only a-b-c or longer, since direct neighbours were tried.
+  std::vector<int> chain_to_sooner(const State& s, int a) const {
+    const double per_cell = time_of(s, a) / static_cast<double>(s.cells[static_cast<std::size_t>(a)].size());
+    const double gap = per_cell * (parity_ >= 0 ? kChainGapCells * 4 : kChainGapCells);
+    std::vector<int> parent(static_cast<std::size_t>(robots()), -2);
+    parent[static_cast<std::size_t>(a)] = -1;
+    std::vector<int> queue{a};
+    for (std::size_t h = 0; h < queue.size(); ++h) {
+      const int r = queue[h];
+      for (int q : neighbours(s, r)) {
+        if (parent[static_cast<std::size_t>(q)] != -2 || time_of(s, q) >= time_of(s, a) - kEps) continue;
+        parent[static_cast<std::size_t>(q)] = r;
+        if (r != a && time_of(s, q) < time_of(s, a) - gap) {
+          std::vector<int> chain;
+          for (int v = q; v != -1; v = parent[static_cast<std::size_t>(v)]) chain.push_back(v);
+          std::reverse(chain.begin(), chain.end());
+          return chain;
+        }
+        queue.push_back(q);
+      }
+    }
+    return {};
+  }
+
+  /// s with about k cells handed over along every link of the chain, the
+  /// donor end first, and the chain's paths re-planned; none when a link
+  /// has no cell to give.
+  std::optional<State> hand_along(const State& s, const std::vector<int>& chain, int k, bool blob) {
+    State next = s;
+    for (std::size_t h = 0; h + 1 < chain.size(); ++h) {
+      const int from = chain[h];
+      const int to = chain[h + 1];
+      int taken = 0;
+      std::vector<int> moved;
+      // A link that would cut a large part of its sub-area off (and so pass
+      // it on whole) is tried again from another seed: the chain is meant
+      // to shift a few cells, not to empty a robot in the middle.
+      for (int attempt = 0; attempt < kChainSeedTries; ++attempt) {
+        moved = pick_cells(next, from, to, k, blob || attempt > 0, taken);
+        if (moved.size() <= static_cast<std::size_t>(2 * k + 4)) break;
+        moved.clear();
+      }
+      if (moved.empty()) return std::nullopt;
+      auto& donor = next.cells[static_cast<std::size_t>(from)];
+      std::erase_if(donor, [&](int c) { return stamp_[static_cast<std::size_t>(c)] == taken; });
+      auto& receiver = next.cells[static_cast<std::size_t>(to)];
+      receiver.insert(receiver.end(), moved.begin(), moved.end());
+      std::sort(receiver.begin(), receiver.end());
+      for (int c : moved) next.owner[static_cast<std::size_t>(c)] = to;
+    }
+    for (int r : chain) {
+      const auto i = static_cast<std::size_t>(r);
+      next.paths[i] = plan_path(r, next.cells[i], next.variant[i]);
+      next.cost[i] = cost_of(next.paths[i], options_.turn_cost, speed(r));
+    }
+    return next;
+  }
+
   /// A random small hand-over between two neighbours, kept when neither of
   /// them ends up the latest robot: it reshapes boundaries the balancing
   /// is stuck on without raising the makespan.
@@ -447,6 +576,15 @@ class Refiner {
   /// whatever of a that would cut off from its start; none when a has no
   /// cell to give.
   std::optional<Move> propose(const State& s, int a, int b, int k, bool blob) {
+    int taken = 0;
+    std::vector<int> moved = pick_cells(s, a, b, k, blob, taken);
+    if (moved.empty()) return std::nullopt;
+    return build_move(s, a, b, std::move(moved), taken);
+  }
+
+  /// The cells propose() hands over, stamped `taken`; empty when a has
+  /// none to give without giving all.
+  std::vector<int> pick_cells(const State& s, int a, int b, int k, bool blob, int& taken) {
     const int start = problem_.start_index(a);
     std::vector<int> seeds;
     std::array<int, 4> next{};
@@ -460,11 +598,11 @@ class Refiner {
         }
       }
     }
-    if (seeds.empty()) return std::nullopt;
+    if (seeds.empty()) return {};
     if (blob)
       seeds = {seeds[static_cast<std::size_t>(
           std::uniform_int_distribution<int>(0, static_cast<int>(seeds.size()) - 1)(rng_))]};
-    const int taken = fresh_stamp();
+    taken = fresh_stamp();
     const int queued = fresh_stamp();
     auto owned_by_a = [&](int j) { return j != start && s.owner[static_cast<std::size_t>(j)] == a; };
     std::vector<int> moved;
@@ -511,8 +649,8 @@ class Refiner {
       }
     }
     add_cut_off(s, a, start, taken, moved);
-    if (moved.size() >= s.cells[static_cast<std::size_t>(a)].size()) return std::nullopt;
-    return build_move(s, a, b, std::move(moved), taken);
+    if (moved.size() >= s.cells[static_cast<std::size_t>(a)].size()) return {};
+    return moved;
   }
 
   /// Cells of a no longer connected to its start once `moved` (stamped
@@ -581,7 +719,8 @@ class Refiner {
   std::vector<int> stamp_;
   int epoch_ = 0;
   int budget_ = 0;
-  int parity_ = -1;  ///< block alignment moves keep whole, -1 for single cells
+  int parity_ = -1;             ///< block alignment moves keep whole, -1 for single cells
+  std::vector<char> polished_;  ///< per robot, whether polish_latest polished its path
   RefineStats stats_;
 };
 
