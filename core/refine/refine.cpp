@@ -35,7 +35,7 @@ constexpr int kKicksPerRobot = 2;
 constexpr double kChainGapCells = 1.0;
 constexpr int kChainSeedTries = 4;
 /// Kicks of the iterated local search that shortens each final path.
-constexpr int kPolishKicks = 300;
+constexpr int kPolishKicks = 500;
 
 int auto_budget(const Problem& problem) {
   const int n = problem.robot_count();

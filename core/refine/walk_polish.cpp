@@ -97,12 +97,17 @@ class WalkPolisher {
     SplitMix rng(effort.seed);
     std::vector<int> best = order_;
     int best_cost = cost_;
+    int best_turns = turns();
     for (int kick = 0; kick < effort.kicks && length() > effort.target_length; ++kick) {
       double_bridge(rng);
       descend(effort.target_length);
-      if (cost_ <= best_cost) {
+      // As short, it must turn no more: the search drifts along equal
+      // lengths towards straighter walks.
+      const int now_turns = cost_ <= best_cost ? turns() : 0;
+      if (cost_ < best_cost || (cost_ == best_cost && now_turns <= best_turns)) {
         best = order_;
         best_cost = cost_;
+        best_turns = now_turns;
       } else {
         order_ = best;
         reindex();
@@ -111,6 +116,21 @@ class WalkPolisher {
   }
 
   int length() const { return cost_ + 1; }
+
+  int turns() const {
+    const std::vector<int> w = walk();
+    int count = 0;
+    for (std::size_t k = 2; k < w.size(); ++k) {
+      const int before = w[k - 1] - w[k - 2];
+      const int after = w[k] - w[k - 1];
+      if (after == -before) {
+        count += 2;
+      } else if (after != before) {
+        ++count;
+      }
+    }
+    return count;
+  }
 
   /// The order joined by shortest paths, each going straight on where it
   /// can, so the joins add few turns.
