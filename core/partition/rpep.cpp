@@ -1,7 +1,7 @@
 #include "core/partition/rpep.hpp"
 
 #include <cmath>
-#include <deque>
+#include <algorithm>
 #include <limits>
 
 #include "core/partition/exploration.hpp"
@@ -28,7 +28,8 @@ class Rpep {
         deadline_(deadline),
         owner_(static_cast<std::size_t>(grid_.size()), kNoOwner),
         mark_(static_cast<std::size_t>(grid_.size()), 0),
-        mark_seen_(static_cast<std::size_t>(grid_.size()), 0) {
+        field_seen_(static_cast<std::size_t>(grid_.size()), 0),
+        field_dist_(static_cast<std::size_t>(grid_.size()), 0) {
     for (int i = 0; i < grid_.size(); ++i) {
       if (!grid_.is_free(i)) continue;
       const Cell c = grid_.cell(i);
@@ -107,7 +108,7 @@ class Rpep {
   bool pseudo_blocked_step(int r) {
     const Explorer& e = robots_[static_cast<std::size_t>(r)];
     const int candidate = ++stamp_;
-    int count = 0;
+    candidates_.clear();
     std::array<int, 4> next{};
     prune_frontier(r);
     for (int cell : e.frontier) {
@@ -116,11 +117,11 @@ class Rpep {
         const int j = next[static_cast<std::size_t>(k)];
         if (unclaimed(j) && mark_[static_cast<std::size_t>(j)] != candidate) {
           mark_[static_cast<std::size_t>(j)] = candidate;
-          ++count;
+          candidates_.push_back(j);
         }
       }
     }
-    if (count == 0) return false;
+    if (candidates_.empty()) return false;
     const int goal = goal_cell();
     const int at_best = nearest_marked(goal, candidate);
     if (at_best < 0) {
@@ -154,35 +155,63 @@ class Rpep {
     });
   }
 
-  /// A BFS over free cells from goal that stops at the first distance
-  /// holding a candidate: EF is minimal there, and the BFS touches only the
-  /// cells closer to g_FG than the answer. The candidates at that distance
-  /// are re-marked with the returned stamp; -1 when none is reachable.
+  /// The candidates nearest to goal by path length over free cells (claimed
+  /// or not) are re-marked with the returned stamp; -1 when none is
+  /// reachable. Those distances depend on the grid alone, and g_FG stays the
+  /// same over many steps, so one breadth-first search from it is kept and
+  /// extended only as far as a step needs: the result is the one a fresh
+  /// search stopping at the first distance holding a candidate gives.
   int nearest_marked(int goal, int candidate) {
-    const int seen = ++stamp_;
+    if (goal != field_goal_) restart_field(goal);
+    int best_distance = kUnreached;
+    for (int j : candidates_) best_distance = std::min(best_distance, field_distance(j));
+    // Every cell at distance d is known once the next cell to expand is at
+    // distance d or more: then no unknown candidate can tie the best.
+    while (field_head_ < field_queue_.size() &&
+           (best_distance == kUnreached || field_distance(field_queue_[field_head_]) < best_distance)) {
+      best_distance = std::min(best_distance, expand_field_level(candidate));
+    }
+    if (best_distance == kUnreached) return -1;
     const int at_best = ++stamp_;
-    std::deque<std::pair<int, int>> queue{{goal, 0}};
-    mark_seen_[static_cast<std::size_t>(goal)] = seen;
-    int best_distance = -1;
+    for (int j : candidates_) {
+      if (field_distance(j) == best_distance) mark_[static_cast<std::size_t>(j)] = at_best;
+    }
+    return at_best;
+  }
+
+  void restart_field(int goal) {
+    field_goal_ = goal;
+    ++field_stamp_;
+    field_queue_.assign(1, goal);
+    field_head_ = 0;
+    field_seen_[static_cast<std::size_t>(goal)] = field_stamp_;
+    field_dist_[static_cast<std::size_t>(goal)] = 0;
+  }
+
+  int field_distance(int i) const {
+    const auto at = static_cast<std::size_t>(i);
+    return field_seen_[at] == field_stamp_ ? field_dist_[at] : kUnreached;
+  }
+
+  /// Expands every queued cell of the nearest queued distance; returns the
+  /// distance of the nearest candidate this reaches, kUnreached if none.
+  int expand_field_level(int candidate) {
+    const int level = field_distance(field_queue_[field_head_]);
+    int reached = kUnreached;
     std::array<int, 4> next{};
-    while (!queue.empty()) {
-      const auto [i, d] = queue.front();
-      queue.pop_front();
-      if (best_distance >= 0 && d > best_distance) break;
-      if (mark_[static_cast<std::size_t>(i)] == candidate) {
-        mark_[static_cast<std::size_t>(i)] = at_best;
-        best_distance = d;
-      }
+    while (field_head_ < field_queue_.size() && field_distance(field_queue_[field_head_]) == level) {
+      const int i = field_queue_[field_head_++];
       const int n = grid_.free_neighbours(i, next);
       for (int k = 0; k < n; ++k) {
-        const int j = next[static_cast<std::size_t>(k)];
-        if (mark_seen_[static_cast<std::size_t>(j)] != seen) {
-          mark_seen_[static_cast<std::size_t>(j)] = seen;
-          queue.emplace_back(j, d + 1);
-        }
+        const auto j = static_cast<std::size_t>(next[static_cast<std::size_t>(k)]);
+        if (field_seen_[j] == field_stamp_) continue;
+        field_seen_[j] = field_stamp_;
+        field_dist_[j] = level + 1;
+        field_queue_.push_back(static_cast<int>(j));
+        if (mark_[j] == candidate) reached = level + 1;
       }
     }
-    return best_distance >= 0 ? at_best : -1;
+    return reached;
   }
 
   /// When g_FG lies in another connected region than every candidate, the
@@ -260,9 +289,19 @@ class Rpep {
   int remaining_ = 0;
   double sum_row_ = 0.0;
   double sum_col_ = 0.0;
-  std::vector<int> mark_;       ///< stamp per cell: candidate of the current PBS step
-  std::vector<int> mark_seen_;  ///< stamp per cell: reached by the current BFS
+  std::vector<int> mark_;  ///< stamp per cell: candidate of the current PBS step
+  std::vector<int> candidates_;
   int stamp_ = 0;
+  /// The breadth-first search from g_FG (field_goal_): a cell's distance is
+  /// known when its field_seen_ equals field_stamp_; field_queue_ from
+  /// field_head_ on is still to be expanded.
+  static constexpr int kUnreached = std::numeric_limits<int>::max();
+  int field_goal_ = -1;
+  int field_stamp_ = 0;
+  std::vector<int> field_seen_;
+  std::vector<int> field_dist_;
+  std::vector<int> field_queue_;
+  std::size_t field_head_ = 0;
 };
 
 }  // namespace
