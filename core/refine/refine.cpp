@@ -36,6 +36,9 @@ constexpr double kChainGapCells = 1.0;
 constexpr int kChainSeedTries = 4;
 /// Kicks of the iterated local search that shortens each final path.
 constexpr int kPolishKicks = 500;
+/// The balancing round on polished paths: moves per robot, and kicks per path.
+constexpr int kRebalanceMovesPerRobot = 6;
+constexpr int kRebalanceKicks = 100;
 
 int auto_budget(const Problem& problem) {
   const int n = problem.robot_count();
@@ -124,6 +127,7 @@ class Refiner {
     State& best = squared.beats(given) && !squared.cost.empty() ? squared : given;
     improve_paths(best, PathEffort{{-1, -1, PathVariant::Kind::kAny}, true});
     polish_latest(best);
+    rebalance_polished(best);
     turn_less(best);
     stats_.end_objective = best.objective();
     Plan out = original;
@@ -173,7 +177,7 @@ class Refiner {
   /// robot before, which keeps a move's price at two cycle merges.
   CoveragePath plan_path(int r, const std::vector<int>& cells, const PathVariant& variant) const {
     return plan_area_path(grid_, cells, problem_.start_index(r), options_.turn_cost, speed(r),
-                          PathEffort{variant, false});
+                          PathEffort{variant, false, 0.0, move_polish_kicks_, polish_seed(r)});
   }
 
   /// Each sub-area as it is, with the best path found at this effort.
@@ -219,6 +223,20 @@ class Refiner {
         ++stats_.accepted;
       }
     }
+  }
+
+  /// Polishing shortens some paths more than others, so the balance the
+  /// search found is off again: a short balancing round follows in which
+  /// every re-planned path is polished too (with fewer kicks, as each move
+  /// pays for two).
+  void rebalance_polished(State& s) {
+    const int saved_budget = budget_;
+    budget_ = std::min(budget_, stats_.iterations + kRebalanceMovesPerRobot * robots());
+    move_polish_kicks_ = kRebalanceKicks;
+    balance(s);
+    move_polish_kicks_ = -1;
+    budget_ = saved_budget;
+    polish_latest(s);
   }
 
   /// The makespan is set by the robot that finishes last; every other
@@ -720,6 +738,7 @@ class Refiner {
   int epoch_ = 0;
   int budget_ = 0;
   int parity_ = -1;             ///< block alignment moves keep whole, -1 for single cells
+  int move_polish_kicks_ = -1;  ///< polish kicks for paths re-planned by moves, -1 for none
   std::vector<char> polished_;  ///< per robot, whether polish_latest polished its path
   RefineStats stats_;
 };

@@ -76,22 +76,60 @@ class WalkPolisher {
     return true;
   }
 
+  /// Improving moves around the links of the cities waiting to be looked
+  /// at, until none is left (the "don't look" rule of 2-opt): a city waits
+  /// again when one of its links changes or a link of a city near it does,
+  /// since its moves pair it with those. After a kick only the region the
+  /// kick touched needs a look, not the whole tour.
   void descend(int target) {
-    for (bool improved = true; improved;) {
-      improved = false;
-      for (int i = 0; i + 1 < n_; ++i) {
-        if (length() <= target) return;
-        if (link(i) <= 1) continue;
+    while (!waiting_.empty()) {
+      if (length() <= target) break;
+      const int city = waiting_.back();
+      waiting_.pop_back();
+      waits_[static_cast<std::size_t>(city)] = 0;
+      const int p = position(city);
+      for (const int i : {p - 1, p}) {
+        if (i < 0 || i + 1 >= n_ || link(i) <= 1) continue;
         const TourMove move = best_move_at(i);
         if (move.delta < 0) {
+          wake_ends_of(move);
           apply(move);
-          improved = true;
+          wake(city);
+          break;
         }
       }
     }
+    for (const int city : waiting_) waits_[static_cast<std::size_t>(city)] = 0;
+    waiting_.clear();
+  }
+
+  void wake(int city) {
+    if (waits_[static_cast<std::size_t>(city)] != 0) return;
+    waits_[static_cast<std::size_t>(city)] = 1;
+    waiting_.push_back(city);
+  }
+
+  /// The city at a position and the cities near it.
+  void wake_around(int position) {
+    if (position < 0 || position >= n_) return;
+    const int city = at(position);
+    wake(city);
+    for (int m = 0; m < kNearest && near(city)[m] >= 0; ++m) wake(near(city)[m]);
+  }
+
+  /// The cities whose links the move replaces, and those near them.
+  void wake_ends_of(const TourMove& m) {
+    if (m.kind == TourMove::Kind::kReverse) {
+      for (const int k : {m.from - 1, m.from, m.to, m.to + 1}) wake_around(k);
+      return;
+    }
+    const int e = m.from + m.length - 1;
+    for (const int k : {m.from - 1, m.from, e, e + 1, m.to, m.to + 1}) wake_around(k);
   }
 
   void search(const PolishEffort& effort) {
+    waits_.assign(static_cast<std::size_t>(n_), 0);
+    for (int k = n_ - 1; k >= 0; --k) wake(at(k));
     descend(effort.target_length);
     if (n_ < 4) return;
     SplitMix rng(effort.seed);
@@ -99,18 +137,27 @@ class WalkPolisher {
     int best_cost = cost_;
     int best_turns = turns();
     for (int kick = 0; kick < effort.kicks && length() > effort.target_length; ++kick) {
+      // Kick and descent change one stretch of the tour; only it is copied
+      // to keep or to undo them.
+      touched_from_ = n_;
+      touched_to_ = -1;
       double_bridge(rng);
       descend(effort.target_length);
+      if (touched_to_ < touched_from_) continue;
+      auto stretch = [&](const std::vector<int>& from, std::vector<int>& to) {
+        std::copy(from.begin() + touched_from_, from.begin() + touched_to_ + 1, to.begin() + touched_from_);
+      };
       // As short, it must turn no more: the search drifts along equal
       // lengths towards straighter walks.
       const int now_turns = cost_ <= best_cost ? turns() : 0;
       if (cost_ < best_cost || (cost_ == best_cost && now_turns <= best_turns)) {
-        best = order_;
+        stretch(order_, best);
         best_cost = cost_;
         best_turns = now_turns;
       } else {
-        order_ = best;
-        reindex();
+        stretch(best, order_);
+        reindex(touched_from_, touched_to_);
+        cost_ = best_cost;
       }
     }
   }
@@ -191,6 +238,8 @@ class WalkPolisher {
 
   void reindex(int from, int to) {
     for (int k = from; k <= to; ++k) pos_[static_cast<std::size_t>(at(k))] = k;
+    touched_from_ = std::min(touched_from_, from);
+    touched_to_ = std::max(touched_to_, to);
   }
 
   /// Reversing positions x..y (1 <= x < y).
@@ -299,8 +348,12 @@ class WalkPolisher {
     const int p2 = std::min(n_ - 1, p1 + 1 + rng.below(kKickWindow));
     const int p3 = std::min(n_, p2 + 1 + rng.below(kKickWindow));
     if (p2 >= p3) return;
+    const int before = link(p1 - 1) + link(p2 - 1) + link_to(p3 - 1, p3);
     std::rotate(order_.begin() + p1, order_.begin() + p2, order_.begin() + p3);
-    reindex();
+    const int middle = p1 + p3 - p2;
+    cost_ += link(p1 - 1) + link(middle - 1) + link_to(p3 - 1, p3) - before;
+    reindex(p1, p3 - 1);
+    for (const int k : {p1 - 1, p1, middle - 1, middle, p3 - 1, p3}) wake_around(k);
   }
 
   int step_towards(const std::vector<int>& walk, int target) const {
@@ -326,6 +379,10 @@ class WalkPolisher {
   std::vector<int> near_;
   std::vector<int> order_;
   std::vector<int> pos_;
+  std::vector<int> waiting_;  ///< cities whose links the descent looks at next
+  std::vector<char> waits_;
+  int touched_from_ = 0;  ///< the stretch of positions changed since the last kick began
+  int touched_to_ = -1;
   int cost_ = 0;
 };
 
