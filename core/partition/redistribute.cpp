@@ -10,6 +10,18 @@ namespace gridsweep {
 
 namespace {
 
+/// One sub-area next to another, as the giver test of chain_to_larger sees it.
+struct Neighbour {
+  int area = 0;
+  bool has_simple_cell = false;     ///< a bordering cell of it passes the 3x3 test
+  std::vector<int> cells_to_test;   ///< else its bordering cells, for the articulation test
+};
+
+struct NeighbourCache {
+  bool valid = false;
+  std::vector<Neighbour> neighbours;
+};
+
 class Redistribution {
  public:
   Redistribution(const Problem& problem, Partition& partition, const Deadline& deadline)
@@ -19,6 +31,8 @@ class Redistribution {
     cells_.resize(static_cast<std::size_t>(n));
     is_start_.assign(static_cast<std::size_t>(grid_.size()), 0);
     cuts_valid_.assign(static_cast<std::size_t>(n), false);
+    has_given_.assign(static_cast<std::size_t>(n), false);
+    neighbour_cache_.resize(static_cast<std::size_t>(n));
     skip_until_.assign(static_cast<std::size_t>(n), 0);
     is_cut_.assign(static_cast<std::size_t>(grid_.size()), 0);
     order_.assign(static_cast<std::size_t>(grid_.size()), -1);
@@ -119,33 +133,76 @@ class Redistribution {
   }
 
   /// Sub-areas not yet reached (parent -2) that own a movable cell next to
-  /// a. The 3x3 test settles most of them; the articulation search, which
-  /// costs a scan of the giver, runs only for the rest.
+  /// a, in index order. The 3x3 test settles most of them; the articulation
+  /// search, which costs a scan of the giver, runs only for the rest.
   std::vector<int> givers_to(int a, const std::vector<int>& parent) {
+    // The budget is counted in the scan units of the search that looked at
+    // every cell of a on each call, whatever the cache saves, so that where
+    // redistribution stops, and so the partition, stays the same.
+    work_ += 2 * static_cast<long long>(live_cells(a).size());
     std::vector<int> givers;
-    std::vector<char> listed(static_cast<std::size_t>(robots()), 0);
+    for (const Neighbour& b : neighbours_of(a)) {
+      if (parent[static_cast<std::size_t>(b.area)] != -2) continue;
+      if (b.has_simple_cell || has_non_cut_cell(b)) givers.push_back(b.area);
+    }
+    return givers;
+  }
+
+  bool has_non_cut_cell(const Neighbour& b) {
+    if (!cuts_valid_[static_cast<std::size_t>(b.area)]) find_articulation_points(b.area);
+    return std::any_of(b.cells_to_test.begin(), b.cells_to_test.end(),
+                       [&](int j) { return is_cut_[static_cast<std::size_t>(j)] == 0; });
+  }
+
+  /// The sub-areas owning a non-start cell next to a, in index order, each
+  /// with what the giver test needs. It depends only on the owners within
+  /// two cells of a, so it is kept until a transfer there (forget_neighbours).
+  const std::vector<Neighbour>& neighbours_of(int a) {
+    NeighbourCache& cache = neighbour_cache_[static_cast<std::size_t>(a)];
+    if (cache.valid) return cache.neighbours;
+    cache.valid = true;
+    cache.neighbours.clear();
+    std::vector<int> slot(static_cast<std::size_t>(robots()), -1);
     std::array<int, 4> next{};
-    const std::vector<int> cells = live_cells(a);
-    work_ += 2 * static_cast<long long>(cells.size());
-    for (bool full_check : {false, true}) {
-      for (int i : cells) {
-        const int n = grid_.free_neighbours(i, next);
-        for (int k = 0; k < n; ++k) {
-          const int j = next[static_cast<std::size_t>(k)];
-          const int b = owner(j);
-          if (b < 0 || b == a || parent[static_cast<std::size_t>(b)] != -2 ||
-              listed[static_cast<std::size_t>(b)] != 0 || is_start_[static_cast<std::size_t>(j)]) {
-            continue;
-          }
-          if (full_check ? stays_connected_without(b, j) : locally_simple(b, j)) {
-            listed[static_cast<std::size_t>(b)] = 1;
-            givers.push_back(b);
-          }
+    for (int i : live_cells(a)) {
+      const int n = grid_.free_neighbours(i, next);
+      for (int k = 0; k < n; ++k) {
+        const int j = next[static_cast<std::size_t>(k)];
+        const int b = owner(j);
+        if (b < 0 || b == a || is_start_[static_cast<std::size_t>(j)]) continue;
+        auto& at = slot[static_cast<std::size_t>(b)];
+        if (at < 0) {
+          at = static_cast<int>(cache.neighbours.size());
+          cache.neighbours.push_back({b, false, {}});
+        }
+        Neighbour& entry = cache.neighbours[static_cast<std::size_t>(at)];
+        if (entry.has_simple_cell) continue;
+        if (locally_simple(b, j)) {
+          entry.has_simple_cell = true;
+          entry.cells_to_test.clear();
+        } else {
+          entry.cells_to_test.push_back(j);
         }
       }
     }
-    std::sort(givers.begin(), givers.end());
-    return givers;
+    std::sort(cache.neighbours.begin(), cache.neighbours.end(),
+              [](const Neighbour& x, const Neighbour& y) { return x.area < y.area; });
+    return cache.neighbours;
+  }
+
+  /// A transfer of cell changes what neighbours_of says for every sub-area
+  /// with a cell within two rows and columns of it (the 3x3 test of a cell
+  /// next to them reaches that far), and for the donor.
+  void forget_neighbours(int cell, int donor) {
+    neighbour_cache_[static_cast<std::size_t>(donor)].valid = false;
+    const Cell c = grid_.cell(cell);
+    for (int row = c.row - 2; row <= c.row + 2; ++row) {
+      for (int col = c.col - 2; col <= c.col + 2; ++col) {
+        if (!grid_.contains({row, col})) continue;
+        const int r = owner(grid_.index({row, col}));
+        if (r >= 0) neighbour_cache_[static_cast<std::size_t>(r)].valid = false;
+      }
+    }
   }
 
   /// Takes one cell into receiver from a donor that allows(donor): first
@@ -234,10 +291,14 @@ class Redistribution {
   }
 
   /// The receiver's cells; a list that also holds cells it has given away,
-  /// which are dropped here, lazily.
+  /// which are dropped here, lazily. A cell given away and taken back before
+  /// that is listed twice; the scan budget counts both, so the list keeps them.
   const std::vector<int>& live_cells(int r) {
     auto& list = cells_[static_cast<std::size_t>(r)];
-    std::erase_if(list, [&](int i) { return owner(i) != r; });
+    if (has_given_[static_cast<std::size_t>(r)]) {
+      std::erase_if(list, [&](int i) { return owner(i) != r; });
+      has_given_[static_cast<std::size_t>(r)] = false;
+    }
     return list;
   }
 
@@ -247,6 +308,8 @@ class Redistribution {
     cells_[static_cast<std::size_t>(receiver)].push_back(cell);
     cuts_valid_[static_cast<std::size_t>(receiver)] = false;
     cuts_valid_[static_cast<std::size_t>(donor)] = false;
+    has_given_[static_cast<std::size_t>(donor)] = true;
+    forget_neighbours(cell, donor);
     --sizes_[static_cast<std::size_t>(donor)];
     ++sizes_[static_cast<std::size_t>(receiver)];
     previous_[static_cast<std::size_t>(receiver)] = from;
@@ -348,6 +411,8 @@ class Redistribution {
   std::vector<int> sizes_;
   std::vector<std::vector<int>> cells_;
   std::vector<bool> cuts_valid_;
+  std::vector<bool> has_given_;  ///< gave a cell away since its list was last pruned
+  std::vector<NeighbourCache> neighbour_cache_;
   std::vector<char> is_cut_;
   std::vector<int> order_;
   std::vector<int> low_;
