@@ -37,8 +37,11 @@ class Redistribution {
     is_cut_.assign(static_cast<std::size_t>(grid_.size()), 0);
     order_.assign(static_cast<std::size_t>(grid_.size()), -1);
     low_.assign(static_cast<std::size_t>(grid_.size()), 0);
+    boundary_.resize(static_cast<std::size_t>(n));
+    boundary_slot_.assign(static_cast<std::size_t>(grid_.size()), -1);
     for (int i = 0; i < grid_.size(); ++i) {
       if (owner(i) >= 0) cells_[static_cast<std::size_t>(owner(i))].push_back(i);
+      update_boundary(i);
     }
     for (int r = 0; r < n; ++r) {
       explore_.push_back(problem.start_index(r));
@@ -164,7 +167,7 @@ class Redistribution {
     cache.neighbours.clear();
     std::vector<int> slot(static_cast<std::size_t>(robots()), -1);
     std::array<int, 4> next{};
-    for (int i : live_cells(a)) {
+    for (int i : boundary_[static_cast<std::size_t>(a)]) {
       const int n = grid_.free_neighbours(i, next);
       for (int k = 0; k < n; ++k) {
         const int j = next[static_cast<std::size_t>(k)];
@@ -253,6 +256,9 @@ class Redistribution {
     std::array<int, 4> next{};
     work_ += static_cast<long long>(live_cells(receiver).size());
     for (int i : live_cells(receiver)) {
+      // Inner cells give no candidate; the list order of the rest decides
+      // which of two equal candidates the sort puts first.
+      if (boundary_slot_[static_cast<std::size_t>(i)] < 0) continue;
       const int n = grid_.free_neighbours(i, next);
       for (int k = 0; k < n; ++k) {
         const int j = next[static_cast<std::size_t>(k)];
@@ -304,7 +310,9 @@ class Redistribution {
 
   void transfer(int receiver, int from, int cell) {
     const int donor = owner(cell);
+    if (boundary_slot_[static_cast<std::size_t>(cell)] >= 0) leave_boundary(cell, donor);
     owner_[static_cast<std::size_t>(cell)] = receiver;
+    update_boundary_around(cell);
     cells_[static_cast<std::size_t>(receiver)].push_back(cell);
     cuts_valid_[static_cast<std::size_t>(receiver)] = false;
     cuts_valid_[static_cast<std::size_t>(donor)] = false;
@@ -319,6 +327,49 @@ class Redistribution {
       explore_[static_cast<std::size_t>(donor)] = problem_.start_index(donor);
       previous_[static_cast<std::size_t>(donor)] = -1;
     }
+  }
+
+  /// Whether cell has a 4-neighbour in another sub-area.
+  bool borders_other_area(int cell) const {
+    const int r = owner(cell);
+    if (r < 0) return false;
+    std::array<int, 4> next{};
+    const int n = grid_.free_neighbours(cell, next);
+    for (int k = 0; k < n; ++k) {
+      const int b = owner(next[static_cast<std::size_t>(k)]);
+      if (b >= 0 && b != r) return true;
+    }
+    return false;
+  }
+
+  void update_boundary(int cell) {
+    const bool listed = boundary_slot_[static_cast<std::size_t>(cell)] >= 0;
+    if (borders_other_area(cell) == listed) return;
+    if (listed) {
+      leave_boundary(cell, owner(cell));
+      return;
+    }
+    auto& list = boundary_[static_cast<std::size_t>(owner(cell))];
+    boundary_slot_[static_cast<std::size_t>(cell)] = static_cast<int>(list.size());
+    list.push_back(cell);
+  }
+
+  void leave_boundary(int cell, int r) {
+    auto& list = boundary_[static_cast<std::size_t>(r)];
+    const int slot = boundary_slot_[static_cast<std::size_t>(cell)];
+    list[static_cast<std::size_t>(slot)] = list.back();
+    boundary_slot_[static_cast<std::size_t>(list.back())] = slot;
+    list.pop_back();
+    boundary_slot_[static_cast<std::size_t>(cell)] = -1;
+  }
+
+  /// A transfer changes whether cell and its 4-neighbours border another
+  /// sub-area, and nothing else's.
+  void update_boundary_around(int cell) {
+    update_boundary(cell);
+    std::array<int, 4> next{};
+    const int n = grid_.free_neighbours(cell, next);
+    for (int k = 0; k < n; ++k) update_boundary(next[static_cast<std::size_t>(k)]);
   }
 
   /// Whether removing cell leaves the donor connected: it must not be an
@@ -413,6 +464,10 @@ class Redistribution {
   std::vector<bool> cuts_valid_;
   std::vector<bool> has_given_;  ///< gave a cell away since its list was last pruned
   std::vector<NeighbourCache> neighbour_cache_;
+  /// Each sub-area's cells that border another sub-area, in no order, and
+  /// each cell's place in its owner's list (-1 when not listed).
+  std::vector<std::vector<int>> boundary_;
+  std::vector<int> boundary_slot_;
   std::vector<char> is_cut_;
   std::vector<int> order_;
   std::vector<int> low_;
