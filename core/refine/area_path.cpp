@@ -7,7 +7,6 @@
 #include "core/coverage/istc.hpp"
 #include "core/metrics.hpp"
 #include "core/refine/local_area.hpp"
-#include "core/refine/walk_polish.hpp"
 
 namespace gridsweep::refine_detail {
 
@@ -389,6 +388,22 @@ CoveragePath plan_area_path(const Grid& grid, const std::vector<int>& cells, int
   }
   if (chosen != nullptr) *chosen = best_variant;
   return best;
+}
+
+CoveragePath repaired_area_path(const Grid& grid, const std::vector<int>& cells, int start,
+                                const CoveragePath& before, const PolishEffort& effort) {
+  if (static_cast<int>(cells.size()) > kMaxPolishCells) return {};
+  const LocalArea area = crop(grid, cells, start, 0, 0);
+  std::vector<int> order;
+  order.reserve(before.cells.size());
+  for (const Cell c : before.cells) {
+    const Cell local{c.row - area.row0, c.col - area.col0};
+    if (area.grid.contains(local) && area.grid.is_free(local)) order.push_back(area.grid.index(local));
+  }
+  std::vector<int> walk = repair_walk(area, order, effort);
+  if (walk.empty()) return {};
+  cut_revisits(walk, area.grid.size());
+  return to_global(area, walk);
 }
 
 }  // namespace gridsweep::refine_detail

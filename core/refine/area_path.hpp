@@ -5,6 +5,7 @@
 
 #include "core/coverage/coverage_path.hpp"
 #include "core/grid.hpp"
+#include "core/refine/walk_polish.hpp"
 
 namespace gridsweep::refine_detail {
 
@@ -63,5 +64,11 @@ bool better_within(const PathCost& a, const PathCost& b, double turns_within);
 /// that won.
 CoveragePath plan_area_path(const Grid& grid, const std::vector<int>& cells, int start, double turn_cost,
                             double speed, const PathEffort& effort = {}, PathVariant* chosen = nullptr);
+
+/// The sub-area's path rebuilt by repair_walk from `before`, its path
+/// before cells moved in or out; empty when the sub-area is too large for
+/// it (the caller plans from scratch then).
+CoveragePath repaired_area_path(const Grid& grid, const std::vector<int>& cells, int start,
+                                const CoveragePath& before, const PolishEffort& effort);
 
 }  // namespace gridsweep::refine_detail

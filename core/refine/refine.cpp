@@ -20,6 +20,7 @@ using refine_detail::PathCost;
 using refine_detail::PathEffort;
 using refine_detail::PathVariant;
 using refine_detail::plan_area_path;
+using refine_detail::PolishEffort;
 
 constexpr double kEps = 1e-9;
 /// The budget when options.refine_iterations is 0: iterations per robot,
@@ -35,10 +36,16 @@ constexpr int kKicksPerRobot = 2;
 constexpr double kChainGapCells = 1.0;
 constexpr int kChainSeedTries = 4;
 /// Kicks of the iterated local search that shortens each final path.
-constexpr int kPolishKicks = 500;
+constexpr int kPolishKicks = 200;
 /// The balancing round on polished paths: moves per robot, and kicks per path.
 constexpr int kRebalanceMovesPerRobot = 6;
-constexpr int kRebalanceKicks = 100;
+constexpr int kRebalanceKicks = 30;
+/// Caps those moves by the squared cells they polish in all: four robots on
+/// 40x40 get their 24 moves, 32 on den520d (880 cells each) four.
+constexpr double kRebalanceWork = 3.2e6;
+/// Iterations per robot kept back from the searches for the passes after
+/// them: re-planning, polish, the balancing round on polished paths, turns.
+constexpr int kFinishIterationsPerRobot = kRebalanceMovesPerRobot + 4;
 
 int auto_budget(const Problem& problem) {
   const int n = problem.robot_count();
@@ -115,14 +122,17 @@ class Refiner {
     // from that partition squared up to whole 2x2 blocks of the alignment
     // the obstacles leave most blocks whole in, where cycle merging is
     // exact; the better result wins.
+    // The polish and the passes after it keep a share of the budget of
+    // their own, so a search that uses all it may still ends polished.
+    const int searches = std::max(0, budget_ - kFinishIterationsPerRobot * robots());
     State given = initial;
     improve_paths(given, PathEffort{{-1, -1, PathVariant::Kind::kAny}, true});
-    search(given, -1, budget_ / 2);
+    search(given, -1, searches / 2);
     const int parity = best_block_parity();
     State squared = initial;
     if (!out_of_budget()) {
       square_up(squared, parity);
-      search(squared, parity, budget_);
+      search(squared, parity, searches);
     }
     State& best = squared.beats(given) && !squared.cost.empty() ? squared : given;
     improve_paths(best, PathEffort{{-1, -1, PathVariant::Kind::kAny}, true});
@@ -175,9 +185,17 @@ class Refiner {
 
   /// During the search a path is planned the one way that won for its
   /// robot before, which keeps a move's price at two cycle merges.
-  CoveragePath plan_path(int r, const std::vector<int>& cells, const PathVariant& variant) const {
+  /// On polished paths (the balancing round after the polish) the path
+  /// is instead repaired from `before`, the robot's path until the move.
+  CoveragePath plan_path(int r, const std::vector<int>& cells, const PathVariant& variant,
+                         const CoveragePath& before) const {
+    if (move_polish_kicks_ >= 0) {
+      CoveragePath repaired = refine_detail::repaired_area_path(
+          grid_, cells, problem_.start_index(r), before, PolishEffort{move_polish_kicks_, polish_seed(r), 0});
+      if (!repaired.cells.empty()) return repaired;
+    }
     return plan_area_path(grid_, cells, problem_.start_index(r), options_.turn_cost, speed(r),
-                          PathEffort{variant, false, 0.0, move_polish_kicks_, polish_seed(r)});
+                          PathEffort{variant, false});
   }
 
   /// Each sub-area as it is, with the best path found at this effort.
@@ -231,12 +249,21 @@ class Refiner {
   /// pays for two).
   void rebalance_polished(State& s) {
     const int saved_budget = budget_;
-    budget_ = std::min(budget_, stats_.iterations + kRebalanceMovesPerRobot * robots());
+    budget_ = std::min(budget_, stats_.iterations + rebalance_moves());
     move_polish_kicks_ = kRebalanceKicks;
     balance(s);
     move_polish_kicks_ = -1;
     budget_ = saved_budget;
     polish_latest(s);
+  }
+
+  /// Moves of the balancing round on polished paths: a polish costs about
+  /// the square of its sub-area's cells, so large sub-areas get fewer.
+  int rebalance_moves() const {
+    const double mean_area =
+        std::max(1.0, static_cast<double>(grid_.free_count()) / static_cast<double>(robots()));
+    const double by_work = kRebalanceWork / (mean_area * mean_area);
+    return static_cast<int>(std::min<double>(kRebalanceMovesPerRobot * robots(), by_work));
   }
 
   /// The makespan is set by the robot that finishes last; every other
@@ -441,7 +468,9 @@ class Refiner {
           if (out_of_budget()) return;
         }
         if (out_of_budget()) return;
-        if (!moved && balance_along_chain(s, a)) moved = true;
+        // Chains only for the latest robot: for the others they cost more
+        // re-planning than the balance they buy.
+        if (!moved && time_of(s, a) >= s.objective() - kEps && balance_along_chain(s, a)) moved = true;
         if (out_of_budget()) return;
       }
       if (!moved) return;
@@ -484,6 +513,11 @@ class Refiner {
   /// about as much as it gets. Kept when every robot on the chain finishes
   /// sooner than a did, so the makespan never rises.
   bool balance_along_chain(State& s, int a) {
+    // A chain that failed is not tried again until some move changed the
+    // plan: the retries would burn the budget on the same dead end.
+    if (chain_failed_at_ == moves_committed_ && chain_failed_robot_ == a) return false;
+    chain_failed_at_ = moves_committed_;
+    chain_failed_robot_ = a;
     const std::vector<int> chain = chain_to_sooner(s, a);
     if (chain.size() < 3) return false;
     for (int k = transfer_estimate(s, a, chain.back()); k >= 1; k /= 2) {
@@ -496,6 +530,7 @@ class Refiner {
       for (int r : chain) after = std::max(after, time_of(*next, r));
       if (after < time_of(s, a) - kEps) {
         ++stats_.accepted;
+        ++moves_committed_;
         s = std::move(*next);
         return true;
       }
@@ -557,7 +592,7 @@ class Refiner {
     }
     for (int r : chain) {
       const auto i = static_cast<std::size_t>(r);
-      next.paths[i] = plan_path(r, next.cells[i], next.variant[i]);
+      next.paths[i] = plan_path(r, next.cells[i], next.variant[i], s.paths[i]);
       next.cost[i] = cost_of(next.paths[i], options_.turn_cost, speed(r));
     }
     return next;
@@ -709,8 +744,10 @@ class Refiner {
     move.receiver_cells.insert(move.receiver_cells.end(), moved.begin(), moved.end());
     std::sort(move.receiver_cells.begin(), move.receiver_cells.end());
     move.moved = std::move(moved);
-    move.donor_path = plan_path(a, move.donor_cells, s.variant[static_cast<std::size_t>(a)]);
-    move.receiver_path = plan_path(b, move.receiver_cells, s.variant[static_cast<std::size_t>(b)]);
+    move.donor_path = plan_path(a, move.donor_cells, s.variant[static_cast<std::size_t>(a)],
+                                s.paths[static_cast<std::size_t>(a)]);
+    move.receiver_path = plan_path(b, move.receiver_cells, s.variant[static_cast<std::size_t>(b)],
+                                   s.paths[static_cast<std::size_t>(b)]);
     move.donor_cost = cost_of(move.donor_path, options_.turn_cost, speed(a));
     move.receiver_cost = cost_of(move.receiver_path, options_.turn_cost, speed(b));
     return move;
@@ -718,6 +755,7 @@ class Refiner {
 
   void commit(State& s, Move move) {
     ++stats_.accepted;
+    ++moves_committed_;
     for (int c : move.moved) s.owner[static_cast<std::size_t>(c)] = move.receiver;
     const auto a = static_cast<std::size_t>(move.donor);
     const auto b = static_cast<std::size_t>(move.receiver);
@@ -737,7 +775,10 @@ class Refiner {
   std::vector<int> stamp_;
   int epoch_ = 0;
   int budget_ = 0;
-  int parity_ = -1;             ///< block alignment moves keep whole, -1 for single cells
+  int parity_ = -1;  ///< block alignment moves keep whole, -1 for single cells
+  long long moves_committed_ = 0;
+  long long chain_failed_at_ = -1;  ///< moves_committed_ when a chain from chain_failed_robot_ last failed
+  int chain_failed_robot_ = -1;
   int move_polish_kicks_ = -1;  ///< polish kicks for paths re-planned by moves, -1 for none
   std::vector<char> polished_;  ///< per robot, whether polish_latest polished its path
   RefineStats stats_;

@@ -55,23 +55,36 @@ class WalkPolisher {
     measure_distances();
   }
 
-  /// The walk's first-visit order; false when the walk misses a cell or
-  /// the area is not connected.
-  bool take(const std::vector<int>& walk) {
-    if (std::find(dist_.begin(), dist_.begin() + n_, std::numeric_limits<std::uint16_t>::max()) !=
-        dist_.begin() + n_)
-      return false;
+  /// Whether every cell can reach every other (the distance table says).
+  bool connected() const {
+    return std::find(dist_.begin(), dist_.begin() + n_, std::numeric_limits<std::uint16_t>::max()) ==
+           dist_.begin() + n_;
+  }
+
+  /// The order of first visits of `cells` (local indices; those not in the
+  /// area are skipped), the start first; cities it misses are inserted where
+  /// they lengthen the tour least. False when it misses any and
+  /// `insert_missing` is false.
+  bool take(const std::vector<int>& cells, bool insert_missing) {
     std::vector<char> seen(static_cast<std::size_t>(n_), 0);
-    order_.clear();
-    for (int cell : walk) {
+    const int start = city_of_[static_cast<std::size_t>(area_.start)];
+    order_.assign(1, start);
+    seen[static_cast<std::size_t>(start)] = 1;
+    for (int cell : cells) {
       const int c = city_of_[static_cast<std::size_t>(cell)];
-      if (c < 0) return false;
+      if (c < 0) {
+        if (!insert_missing) return false;
+        continue;
+      }
       if (seen[static_cast<std::size_t>(c)] == 0) {
         seen[static_cast<std::size_t>(c)] = 1;
         order_.push_back(c);
       }
     }
-    if (static_cast<int>(order_.size()) != n_) return false;
+    if (static_cast<int>(order_.size()) != n_ && !insert_missing) return false;
+    for (int c = 0; c < n_; ++c) {
+      if (seen[static_cast<std::size_t>(c)] == 0) insert_cheapest(c);
+    }
     reindex();
     return true;
   }
@@ -144,6 +157,10 @@ class WalkPolisher {
       double_bridge(rng);
       descend(effort.target_length);
       if (touched_to_ < touched_from_) continue;
+      // Often the descent undoes the kick: nothing to keep or to undo.
+      if (cost_ == best_cost && std::equal(order_.begin() + touched_from_, order_.begin() + touched_to_ + 1,
+                                           best.begin() + touched_from_))
+        continue;
       auto stretch = [&](const std::vector<int>& from, std::vector<int>& to) {
         std::copy(from.begin() + touched_from_, from.begin() + touched_to_ + 1, to.begin() + touched_from_);
       };
@@ -201,30 +218,57 @@ class WalkPolisher {
   /// open tour ends anywhere).
   int link_to(int i, int j) const { return j < n_ ? d(at(i), at(j)) : 0; }
 
+  /// A breadth-first search from every city, over the cities' own
+  /// adjacency lists (built once, so the searches touch no grid).
   void measure_distances() {
-    dist_.assign(static_cast<std::size_t>(n_) * static_cast<std::size_t>(n_),
-                 std::numeric_limits<std::uint16_t>::max());
-    near_.assign(static_cast<std::size_t>(n_) * kNearest, -1);
-    std::vector<int> queue;
+    constexpr std::uint16_t kUnreached = std::numeric_limits<std::uint16_t>::max();
+    const auto n = static_cast<std::size_t>(n_);
+    std::vector<int> adjacency(n * 4, -1);
     std::array<int, 4> next{};
+    for (int c = 0; c < n_; ++c) {
+      const int count = area_.grid.free_neighbours(cell(c), next);
+      for (int k = 0; k < count; ++k)
+        adjacency[static_cast<std::size_t>(c) * 4 + static_cast<std::size_t>(k)] =
+            city_of_[static_cast<std::size_t>(next[static_cast<std::size_t>(k)])];
+    }
+    dist_.assign(n * n, kUnreached);
+    near_.assign(n * kNearest, -1);
+    std::vector<int> queue(n);
     for (int source = 0; source < n_; ++source) {
-      std::uint16_t* row = &dist_[static_cast<std::size_t>(source) * static_cast<std::size_t>(n_)];
-      queue.assign(1, source);
+      std::uint16_t* row = &dist_[static_cast<std::size_t>(source) * n];
+      int* listed = &near_[static_cast<std::size_t>(source) * kNearest];
+      std::size_t tail = 0;
+      queue[tail++] = source;
       row[source] = 0;
-      int listed = 0;
-      for (std::size_t h = 0; h < queue.size(); ++h) {
+      for (std::size_t h = 0; h < tail; ++h) {
         const int c = queue[h];
-        if (h > 0 && listed < kNearest) near_[static_cast<std::size_t>(source) * kNearest + listed++] = c;
-        const int count = area_.grid.free_neighbours(cell(c), next);
-        for (int k = 0; k < count; ++k) {
-          const int j = city_of_[static_cast<std::size_t>(next[static_cast<std::size_t>(k)])];
-          if (j >= 0 && row[j] == std::numeric_limits<std::uint16_t>::max()) {
+        if (h > 0 && h <= kNearest) listed[h - 1] = c;
+        const int* around = &adjacency[static_cast<std::size_t>(c) * 4];
+        for (int k = 0; k < 4 && around[k] >= 0; ++k) {
+          const int j = around[k];
+          if (row[j] == kUnreached) {
             row[j] = static_cast<std::uint16_t>(row[c] + 1);
-            queue.push_back(j);
+            queue[tail++] = j;
           }
         }
       }
     }
+  }
+
+  void insert_cheapest(int city) {
+    const int count = static_cast<int>(order_.size());
+    int best_after = count - 1;
+    int best_delta = d(order_.back(), city);
+    for (int p = 0; p + 1 < count; ++p) {
+      const int a = order_[static_cast<std::size_t>(p)];
+      const int b = order_[static_cast<std::size_t>(p + 1)];
+      const int delta = d(a, city) + d(city, b) - d(a, b);
+      if (delta < best_delta) {
+        best_delta = delta;
+        best_after = p;
+      }
+    }
+    order_.insert(order_.begin() + best_after + 1, city);
   }
 
   void reindex() {
@@ -393,9 +437,21 @@ std::vector<int> polish_walk(const LocalArea& area, const std::vector<int>& walk
   const int n = static_cast<int>(area.cells.size());
   if (n < 3 || n > kMaxPolishCells || walk.empty() || walk.front() != area.start) return walk;
   WalkPolisher polisher(area);
-  if (!polisher.take(walk)) return walk;
+  if (!polisher.connected() || !polisher.take(walk, false)) return walk;
   polisher.search(effort);
   if (polisher.length() >= static_cast<int>(walk.size())) return walk;
+  return polisher.walk();
+}
+
+std::vector<int> repair_walk(const LocalArea& area, const std::vector<int>& cells_in_order,
+                             const PolishEffort& effort) {
+  const int n = static_cast<int>(area.cells.size());
+  if (n > kMaxPolishCells) return {};
+  if (n == 1) return {area.start};
+  WalkPolisher polisher(area);
+  if (!polisher.connected()) return {};
+  polisher.take(cells_in_order, true);
+  polisher.search(effort);
   return polisher.walk();
 }
 

@@ -30,4 +30,15 @@ constexpr int kMaxPolishCells = 1500;
 /// never longer than `walk`.
 std::vector<int> polish_walk(const LocalArea& area, const std::vector<int>& walk, const PolishEffort& effort);
 
+/// A covering walk rebuilt from a sub-area's path before cells moved in or
+/// out of it: `cells_in_order` (local indices; cells no longer in the area
+/// are skipped) gives the order of first visits, the start first, the
+/// area's cells it misses are inserted where they lengthen the walk least,
+/// and the walk is then polished as polish_walk does. Much cheaper than
+/// planning and polishing from scratch, as the order is nearly polished
+/// already. Empty when the area has more than kMaxPolishCells cells or is
+/// not connected.
+std::vector<int> repair_walk(const LocalArea& area, const std::vector<int>& cells_in_order,
+                             const PolishEffort& effort);
+
 }  // namespace gridsweep::refine_detail

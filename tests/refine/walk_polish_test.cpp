@@ -150,5 +150,45 @@ TEST(WalkPolish, TinyAndForeignWalksComeBackAsGiven) {
   EXPECT_EQ(polish_walk(area, missing_cells, PolishEffort{10, 1, 0}), missing_cells);
 }
 
+// A sub-area that lost some cells and gained others: the old walk's order
+// is kept where it can be and the result covers the new area.
+TEST(RepairWalk, CoversTheNewAreaFromTheOldWalk) {
+  for (std::uint64_t seed = 1; seed <= 40; ++seed) {
+    const LocalArea before = random_area(seed, 14, 14, 15);
+    const std::vector<int> old_walk =
+        polish_walk(before, breadth_first_walk(before), PolishEffort{20, seed, 0});
+    // The new area: the same map with the old walk's last few cells gone
+    // (they can go without cutting the area off from the start, as the
+    // walk reached them last) and so a different set of cells.
+    std::vector<bool> blocked(static_cast<std::size_t>(before.grid.size()), true);
+    for (int c : before.cells) blocked[static_cast<std::size_t>(c)] = false;
+    const std::size_t dropped = std::min<std::size_t>(5, old_walk.size() / 4);
+    for (std::size_t k = old_walk.size() - dropped; k < old_walk.size(); ++k)
+      blocked[static_cast<std::size_t>(old_walk[k])] = true;
+    blocked[static_cast<std::size_t>(before.start)] = false;
+    const Grid grid(before.grid.rows(), before.grid.cols(), blocked);
+    const std::vector<int> region = testing_support::free_region_walk(grid, before.start);
+    std::vector<int> cells = region;
+    std::sort(cells.begin(), cells.end());
+    const LocalArea after = crop(grid, cells, before.start, 0, 0);
+    std::vector<int> old_in_after;
+    for (int c : old_walk) {
+      const Cell g = before.to_global(before.grid.cell(c));
+      const Cell l{g.row - after.row0, g.col - after.col0};
+      if (after.grid.contains(l)) old_in_after.push_back(after.grid.index(l));
+    }
+    const std::vector<int> repaired =
+        refine_detail::repair_walk(after, old_in_after, PolishEffort{20, seed, 0});
+    expect_covering_walk(after, repaired, "seed " + std::to_string(seed));
+  }
+}
+
+TEST(RepairWalk, InsertsCellsTheOldWalkNeverSaw) {
+  const LocalArea area = random_area(9, 12, 12, 10);
+  // Only the start: every other cell is inserted.
+  const std::vector<int> repaired = refine_detail::repair_walk(area, {area.start}, PolishEffort{50, 1, 0});
+  expect_covering_walk(area, repaired, "from the start alone");
+}
+
 }  // namespace
 }  // namespace gridsweep
