@@ -1,7 +1,9 @@
 #include "core/partition/rpep.hpp"
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
 #include <limits>
 
 #include "core/partition/exploration.hpp"
@@ -20,6 +22,99 @@ struct Explorer {
   std::vector<int> frontier;
 };
 
+/// Path lengths over free cells (claimed or not) from one source cell, by a
+/// breadth-first search that is extended a level at a time, on demand. This
+/// search is RPEP's innermost loop, so it works on a copy of the grid with a
+/// blocked border (no bounds checks) and one int per cell: base_ plus the
+/// distance once reached, less than base_ before, and kBlocked, which reads
+/// as reached, for obstacles.
+class DistanceField {
+ public:
+  static constexpr int kUnreached = std::numeric_limits<int>::max();
+
+  explicit DistanceField(const Grid& grid)
+      : cols_(grid.cols()),
+        width_(grid.cols() + 2),
+        reached_(static_cast<std::size_t>((grid.rows() + 2) * width_), kBlocked),
+        target_(reached_.size(), 0),
+        span_(grid.size() + 1) {
+    for (int i = 0; i < grid.size(); ++i) {
+      if (grid.is_free(i)) reached_[padded(i)] = 0;
+    }
+  }
+
+  int source() const { return source_; }
+
+  void restart(int source) {
+    source_ = source;
+    // Distances stay below span_, so each search gets its own range of
+    // values; when those run out, every free cell is reset once.
+    if (base_ > kBlocked - 2 * span_) {
+      for (int& value : reached_) value = value == kBlocked ? kBlocked : 0;
+      base_ = 0;
+    }
+    base_ += span_;
+    queue_.assign(1, static_cast<std::uint32_t>(padded(source)));
+    head_ = 0;
+    reached_[padded(source)] = base_;
+  }
+
+  int distance(int cell) const { return distance_at(padded(cell)); }
+
+  bool exhausted() const { return head_ == queue_.size(); }
+  /// The distance of the cells the next expand_level() expands.
+  int next_level() const { return distance_at(queue_[head_]); }
+
+  /// Marks the cells whose reaching expand_level() reports.
+  void set_targets(const std::vector<int>& cells) {
+    ++targets_;
+    for (int cell : cells) target_[padded(cell)] = targets_;
+  }
+
+  /// Expands every cell at next_level(); returns the distance of the
+  /// targets this reaches, kUnreached if it reaches none.
+  int expand_level() {
+    const int level = reached_[queue_[head_]];
+    const std::array<std::ptrdiff_t, 4> steps{-static_cast<std::ptrdiff_t>(width_), 1,
+                                              static_cast<std::ptrdiff_t>(width_), -1};
+    int found = kUnreached;
+    while (head_ < queue_.size() && reached_[queue_[head_]] == level) {
+      const std::size_t at = queue_[head_++];
+      for (std::ptrdiff_t step : steps) {
+        const std::size_t next = at + static_cast<std::size_t>(step);
+        if (reached_[next] >= base_) continue;
+        reached_[next] = level + 1;
+        queue_.push_back(static_cast<std::uint32_t>(next));
+        if (target_[next] == targets_) found = level + 1 - base_;
+      }
+    }
+    return found;
+  }
+
+ private:
+  static constexpr int kBlocked = std::numeric_limits<int>::max();
+
+  std::size_t padded(int cell) const {
+    const int row = cell / cols_;
+    return static_cast<std::size_t>((row + 1) * width_ + (cell - row * cols_) + 1);
+  }
+  int distance_at(std::size_t at) const {
+    const int value = reached_[at];
+    return value >= base_ && value != kBlocked ? value - base_ : kUnreached;
+  }
+
+  int cols_;
+  int width_;
+  std::vector<int> reached_;
+  std::vector<int> target_;
+  int span_;
+  int base_ = 0;
+  std::vector<std::uint32_t> queue_;  ///< reached cells in order; from head_ on, still to expand
+  std::size_t head_ = 0;
+  int source_ = -1;
+  int targets_ = 0;
+};
+
 class Rpep {
  public:
   Rpep(const Problem& problem, const RpepParams& params, const Deadline& deadline)
@@ -28,8 +123,7 @@ class Rpep {
         deadline_(deadline),
         owner_(static_cast<std::size_t>(grid_.size()), kNoOwner),
         mark_(static_cast<std::size_t>(grid_.size()), 0),
-        field_seen_(static_cast<std::size_t>(grid_.size()), 0),
-        field_dist_(static_cast<std::size_t>(grid_.size()), 0) {
+        field_(grid_) {
     for (int i = 0; i < grid_.size(); ++i) {
       if (!grid_.is_free(i)) continue;
       const Cell c = grid_.cell(i);
@@ -123,7 +217,7 @@ class Rpep {
     }
     if (candidates_.empty()) return false;
     const int goal = goal_cell();
-    const int at_best = nearest_marked(goal, candidate);
+    const int at_best = nearest_marked(goal);
     if (at_best < 0) {
       const int best = closest_in_straight_line(e, goal);
       move_to(r, owned_neighbour(r, best), best);
@@ -158,60 +252,25 @@ class Rpep {
   /// The candidates nearest to goal by path length over free cells (claimed
   /// or not) are re-marked with the returned stamp; -1 when none is
   /// reachable. Those distances depend on the grid alone, and g_FG stays the
-  /// same over many steps, so one breadth-first search from it is kept and
-  /// extended only as far as a step needs: the result is the one a fresh
-  /// search stopping at the first distance holding a candidate gives.
-  int nearest_marked(int goal, int candidate) {
-    if (goal != field_goal_) restart_field(goal);
+  /// same over many steps, so one search from it is kept and extended only
+  /// as far as a step needs: the result is the one a fresh search stopping
+  /// at the first distance holding a candidate gives.
+  int nearest_marked(int goal) {
+    if (goal != field_.source()) field_.restart(goal);
+    field_.set_targets(candidates_);
     int best_distance = kUnreached;
-    for (int j : candidates_) best_distance = std::min(best_distance, field_distance(j));
+    for (int j : candidates_) best_distance = std::min(best_distance, field_.distance(j));
     // Every cell at distance d is known once the next cell to expand is at
     // distance d or more: then no unknown candidate can tie the best.
-    while (field_head_ < field_queue_.size() &&
-           (best_distance == kUnreached || field_distance(field_queue_[field_head_]) < best_distance)) {
-      best_distance = std::min(best_distance, expand_field_level(candidate));
+    while (!field_.exhausted() && (best_distance == kUnreached || field_.next_level() < best_distance)) {
+      best_distance = std::min(best_distance, field_.expand_level());
     }
     if (best_distance == kUnreached) return -1;
     const int at_best = ++stamp_;
     for (int j : candidates_) {
-      if (field_distance(j) == best_distance) mark_[static_cast<std::size_t>(j)] = at_best;
+      if (field_.distance(j) == best_distance) mark_[static_cast<std::size_t>(j)] = at_best;
     }
     return at_best;
-  }
-
-  void restart_field(int goal) {
-    field_goal_ = goal;
-    ++field_stamp_;
-    field_queue_.assign(1, goal);
-    field_head_ = 0;
-    field_seen_[static_cast<std::size_t>(goal)] = field_stamp_;
-    field_dist_[static_cast<std::size_t>(goal)] = 0;
-  }
-
-  int field_distance(int i) const {
-    const auto at = static_cast<std::size_t>(i);
-    return field_seen_[at] == field_stamp_ ? field_dist_[at] : kUnreached;
-  }
-
-  /// Expands every queued cell of the nearest queued distance; returns the
-  /// distance of the nearest candidate this reaches, kUnreached if none.
-  int expand_field_level(int candidate) {
-    const int level = field_distance(field_queue_[field_head_]);
-    int reached = kUnreached;
-    std::array<int, 4> next{};
-    while (field_head_ < field_queue_.size() && field_distance(field_queue_[field_head_]) == level) {
-      const int i = field_queue_[field_head_++];
-      const int n = grid_.free_neighbours(i, next);
-      for (int k = 0; k < n; ++k) {
-        const auto j = static_cast<std::size_t>(next[static_cast<std::size_t>(k)]);
-        if (field_seen_[j] == field_stamp_) continue;
-        field_seen_[j] = field_stamp_;
-        field_dist_[j] = level + 1;
-        field_queue_.push_back(static_cast<int>(j));
-        if (mark_[j] == candidate) reached = level + 1;
-      }
-    }
-    return reached;
   }
 
   /// When g_FG lies in another connected region than every candidate, the
@@ -292,16 +351,8 @@ class Rpep {
   std::vector<int> mark_;  ///< stamp per cell: candidate of the current PBS step
   std::vector<int> candidates_;
   int stamp_ = 0;
-  /// The breadth-first search from g_FG (field_goal_): a cell's distance is
-  /// known when its field_seen_ equals field_stamp_; field_queue_ from
-  /// field_head_ on is still to be expanded.
-  static constexpr int kUnreached = std::numeric_limits<int>::max();
-  int field_goal_ = -1;
-  int field_stamp_ = 0;
-  std::vector<int> field_seen_;
-  std::vector<int> field_dist_;
-  std::vector<int> field_queue_;
-  std::size_t field_head_ = 0;
+  static constexpr int kUnreached = DistanceField::kUnreached;
+  DistanceField field_;  ///< from g_FG
 };
 
 }  // namespace
