@@ -10,6 +10,79 @@ namespace gridsweep {
 
 namespace {
 
+/// The 3x3 ring around a cell, clockwise from the top-left corner; side
+/// cells have odd positions.
+inline constexpr std::array<Cell, 8> kRing{{{-1, -1}, {-1, 0}, {-1, 1}, {0, 1}, {1, 1}, {1, 0}, {1, -1}, {0, -1}}};
+
+/// Whether a cell's owned ring cells (bit k for ring position k) stay
+/// connected to each other without the cell: there is no gap, or at most one
+/// of the arcs of owned cells holds a side cell (only those touch the cell).
+constexpr bool ring_stays_connected(unsigned owned) {
+  const auto in = [owned](unsigned k) { return ((owned >> (k % 8)) & 1U) != 0; };
+  int arcs_with_side = 0;
+  for (unsigned k = 0; k < 8; ++k) {
+    if (!in(k) || in(k + 7)) continue;
+    bool has_side = false;
+    for (unsigned m = k; m < k + 8 && in(m); ++m) has_side = has_side || (m % 2 == 1);
+    arcs_with_side += has_side ? 1 : 0;
+  }
+  return owned == 0xFFU || arcs_with_side <= 1;
+}
+
+constexpr std::array<bool, 256> kRingStaysConnected = [] {
+  std::array<bool, 256> table{};
+  for (unsigned owned = 0; owned < 256; ++owned) table[owned] = ring_stays_connected(owned);
+  return table;
+}();
+
+/// Each cell's free 4-neighbours and in-grid ring cells as bit masks, built
+/// once, so that the hot loops step to a neighbour by an offset instead of a
+/// division and bounds checks.
+class Neighbourhoods {
+ public:
+  explicit Neighbourhoods(const Grid& grid)
+      : free4_(static_cast<std::size_t>(grid.size()), 0), inside8_(static_cast<std::size_t>(grid.size()), 0) {
+    const int cols = grid.cols();
+    for (std::size_t k = 0; k < 4; ++k) step4_[k] = kSteps[k].row * cols + kSteps[k].col;
+    for (std::size_t k = 0; k < 8; ++k) step8_[k] = kRing[k].row * cols + kRing[k].col;
+    for (int i = 0; i < grid.size(); ++i) {
+      const Cell c = grid.cell(i);
+      for (std::size_t k = 0; k < 4; ++k) {
+        if (grid.is_free({c.row + kSteps[k].row, c.col + kSteps[k].col})) free4_[static_cast<std::size_t>(i)] |= 1U << k;
+      }
+      for (std::size_t k = 0; k < 8; ++k) {
+        if (grid.contains({c.row + kRing[k].row, c.col + kRing[k].col})) inside8_[static_cast<std::size_t>(i)] |= 1U << k;
+      }
+    }
+  }
+
+  /// Grid::free_neighbours, in the same order.
+  int free_neighbours(int i, std::array<int, 4>& out) const {
+    const unsigned mask = free4_[static_cast<std::size_t>(i)];
+    std::size_t n = 0;
+    for (std::size_t k = 0; k < 4; ++k) {
+      if ((mask >> k) & 1U) out[n++] = i + step4_[k];
+    }
+    return static_cast<int>(n);
+  }
+
+  /// Bit k set when ring cell k of i lies in the grid and owner gives it r.
+  unsigned ring_owned_by(int i, int r, const std::vector<int>& owner) const {
+    const unsigned mask = inside8_[static_cast<std::size_t>(i)];
+    unsigned owned = 0;
+    for (std::size_t k = 0; k < 8; ++k) {
+      if (((mask >> k) & 1U) && owner[static_cast<std::size_t>(i + step8_[k])] == r) owned |= 1U << k;
+    }
+    return owned;
+  }
+
+ private:
+  std::vector<unsigned char> free4_;
+  std::vector<unsigned char> inside8_;
+  std::array<int, 4> step4_{};
+  std::array<int, 8> step8_{};
+};
+
 /// One sub-area next to another, as the giver test of chain_to_larger sees it.
 struct Neighbour {
   int area = 0;
@@ -25,7 +98,11 @@ struct NeighbourCache {
 class Redistribution {
  public:
   Redistribution(const Problem& problem, Partition& partition, const Deadline& deadline)
-      : problem_(problem), grid_(problem.grid()), owner_(partition.owner), deadline_(deadline) {
+      : problem_(problem),
+        grid_(problem.grid()),
+        neighbourhoods_(grid_),
+        owner_(partition.owner),
+        deadline_(deadline) {
     const int n = problem.robot_count();
     sizes_ = partition.area_sizes(n);
     cells_.resize(static_cast<std::size_t>(n));
@@ -168,7 +245,7 @@ class Redistribution {
     std::vector<int> slot(static_cast<std::size_t>(robots()), -1);
     std::array<int, 4> next{};
     for (int i : boundary_[static_cast<std::size_t>(a)]) {
-      const int n = grid_.free_neighbours(i, next);
+      const int n = neighbourhoods_.free_neighbours(i, next);
       for (int k = 0; k < n; ++k) {
         const int j = next[static_cast<std::size_t>(k)];
         const int b = owner(j);
@@ -217,7 +294,7 @@ class Redistribution {
     std::vector<int> candidates;
     std::array<int, 4> next{};
     const int current = explore_[static_cast<std::size_t>(receiver)];
-    const int n = grid_.free_neighbours(current, next);
+    const int n = neighbourhoods_.free_neighbours(current, next);
     for (int k = 0; k < n; ++k) {
       const int j = next[static_cast<std::size_t>(k)];
       // Only the 3x3 test here: the full articulation search is left to the
@@ -259,7 +336,7 @@ class Redistribution {
       // Inner cells give no candidate; the list order of the rest decides
       // which of two equal candidates the sort puts first.
       if (boundary_slot_[static_cast<std::size_t>(i)] < 0) continue;
-      const int n = grid_.free_neighbours(i, next);
+      const int n = neighbourhoods_.free_neighbours(i, next);
       for (int k = 0; k < n; ++k) {
         const int j = next[static_cast<std::size_t>(k)];
         const int donor = owner(j);
@@ -334,7 +411,7 @@ class Redistribution {
     const int r = owner(cell);
     if (r < 0) return false;
     std::array<int, 4> next{};
-    const int n = grid_.free_neighbours(cell, next);
+    const int n = neighbourhoods_.free_neighbours(cell, next);
     for (int k = 0; k < n; ++k) {
       const int b = owner(next[static_cast<std::size_t>(k)]);
       if (b >= 0 && b != r) return true;
@@ -368,7 +445,7 @@ class Redistribution {
   void update_boundary_around(int cell) {
     update_boundary(cell);
     std::array<int, 4> next{};
-    const int n = grid_.free_neighbours(cell, next);
+    const int n = neighbourhoods_.free_neighbours(cell, next);
     for (int k = 0; k < n; ++k) update_boundary(next[static_cast<std::size_t>(k)]);
   }
 
@@ -381,28 +458,10 @@ class Redistribution {
     return is_cut_[static_cast<std::size_t>(cell)] == 0;
   }
 
-  bool owned_by(Cell c, int r) const { return grid_.contains(c) && owner(grid_.index(c)) == r; }
-
   /// The cheap, common case: the donor's cells around `cell` form one arc
   /// of its 3x3 ring, so they stay connected to each other without it.
   bool locally_simple(int donor, int cell) const {
-    static constexpr std::array<Cell, 8> kRing{
-        {{-1, -1}, {-1, 0}, {-1, 1}, {0, 1}, {1, 1}, {1, 0}, {1, -1}, {0, -1}}};
-    const Cell c = grid_.cell(cell);
-    std::array<bool, 8> in{};
-    for (std::size_t k = 0; k < 8; ++k) in[k] = owned_by({c.row + kRing[k].row, c.col + kRing[k].col}, donor);
-    int arcs_with_side = 0;
-    bool any_gap = false;
-    for (std::size_t k = 0; k < 8; ++k) {
-      any_gap = any_gap || !in[k];
-      // An arc starts where an owned cell follows an unowned one; only arcs
-      // holding a side cell (odd k) touch `cell` 4-adjacently.
-      if (!in[k] || in[(k + 7) % 8]) continue;
-      bool has_side = false;
-      for (std::size_t m = k; m < k + 8 && in[m % 8]; ++m) has_side = has_side || (m % 2 == 1);
-      arcs_with_side += has_side ? 1 : 0;
-    }
-    return !any_gap || arcs_with_side <= 1;
+    return kRingStaysConnected[neighbourhoods_.ring_owned_by(cell, donor, owner_)];
   }
 
   /// Tarjan's low-link search, iterative so that long corridors cannot
@@ -428,7 +487,7 @@ class Redistribution {
     std::array<int, 4> next{};
     while (!stack.empty()) {
       Frame& f = stack.back();
-      const int n = grid_.free_neighbours(f.cell, next);
+      const int n = neighbourhoods_.free_neighbours(f.cell, next);
       if (f.next_k < n) {
         const int j = next[static_cast<std::size_t>(f.next_k++)];
         if (owner(j) != donor || j == f.parent) continue;
@@ -457,6 +516,7 @@ class Redistribution {
 
   const Problem& problem_;
   const Grid& grid_;
+  Neighbourhoods neighbourhoods_;
   std::vector<int>& owner_;
   const Deadline& deadline_;
   std::vector<int> sizes_;
