@@ -1,6 +1,7 @@
 #include "core/partition/redistribute.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <deque>
 #include <limits>
 
@@ -66,6 +67,11 @@ class Neighbourhoods {
     return static_cast<int>(n);
   }
 
+  /// Bit k set when the cell kSteps[k] away from i is free.
+  unsigned free_mask(int i) const { return free4_[static_cast<std::size_t>(i)]; }
+  /// The index offset of kSteps[k].
+  int step(unsigned k) const { return step4_[k]; }
+
   /// Bit k set when ring cell k of i lies in the grid and owner gives it r.
   unsigned ring_owned_by(int i, int r, const std::vector<int>& owner) const {
     const unsigned mask = inside8_[static_cast<std::size_t>(i)];
@@ -88,6 +94,13 @@ struct Neighbour {
   int area = 0;
   bool has_simple_cell = false;     ///< a bordering cell of it passes the 3x3 test
   std::vector<int> cells_to_test;   ///< else its bordering cells, for the articulation test
+};
+
+/// A cell on the articulation search's stack.
+struct DfsFrame {
+  int cell;
+  int parent;
+  unsigned pending;  ///< free neighbours not yet looked at, as kSteps bits
 };
 
 struct NeighbourCache {
@@ -474,34 +487,29 @@ class Redistribution {
       is_cut_[static_cast<std::size_t>(i)] = 0;
       order_[static_cast<std::size_t>(i)] = -1;
     }
-    struct Frame {
-      int cell;
-      int parent;
-      int next_k;
-    };
     const int root = problem_.start_index(donor);
     int clock = 0;
     int root_children = 0;
-    std::vector<Frame> stack{{root, -1, 0}};
+    dfs_stack_.assign(1, {root, -1, neighbourhoods_.free_mask(root)});
+    std::vector<DfsFrame>& stack = dfs_stack_;
     order_[static_cast<std::size_t>(root)] = low_[static_cast<std::size_t>(root)] = clock++;
-    std::array<int, 4> next{};
     while (!stack.empty()) {
-      Frame& f = stack.back();
-      const int n = neighbourhoods_.free_neighbours(f.cell, next);
-      if (f.next_k < n) {
-        const int j = next[static_cast<std::size_t>(f.next_k++)];
+      DfsFrame& f = stack.back();
+      if (f.pending != 0) {
+        const int j = f.cell + neighbourhoods_.step(static_cast<unsigned>(std::countr_zero(f.pending)));
+        f.pending &= f.pending - 1;
         if (owner(j) != donor || j == f.parent) continue;
         auto& oj = order_[static_cast<std::size_t>(j)];
         if (oj < 0) {
           oj = low_[static_cast<std::size_t>(j)] = clock++;
           if (f.cell == root) ++root_children;
-          stack.push_back({j, f.cell, 0});
+          stack.push_back({j, f.cell, neighbourhoods_.free_mask(j)});
         } else {
           low_[static_cast<std::size_t>(f.cell)] = std::min(low_[static_cast<std::size_t>(f.cell)], oj);
         }
         continue;
       }
-      const Frame done = f;
+      const DfsFrame done = f;
       stack.pop_back();
       if (stack.empty()) break;
       const int p = done.parent;
@@ -531,6 +539,7 @@ class Redistribution {
   std::vector<char> is_cut_;
   std::vector<int> order_;
   std::vector<int> low_;
+  std::vector<DfsFrame> dfs_stack_;
   std::vector<int> explore_;
   std::vector<int> previous_;
   std::vector<char> is_start_;
