@@ -122,10 +122,12 @@ class Rpep {
         params_(params),
         deadline_(deadline),
         owner_(static_cast<std::size_t>(grid_.size()), kNoOwner),
+        unclaimed_(static_cast<std::size_t>(grid_.size()), 0),
         mark_(static_cast<std::size_t>(grid_.size()), 0),
         field_(grid_) {
     for (int i = 0; i < grid_.size(); ++i) {
       if (!grid_.is_free(i)) continue;
+      unclaimed_[static_cast<std::size_t>(i)] = 1;
       const Cell c = grid_.cell(i);
       ++remaining_;
       sum_row_ += c.row;
@@ -153,10 +155,11 @@ class Rpep {
   }
 
  private:
-  bool unclaimed(int i) const { return grid_.is_free(i) && owner_[static_cast<std::size_t>(i)] == kNoOwner; }
+  bool unclaimed(int i) const { return unclaimed_[static_cast<std::size_t>(i)] != 0; }
 
   void claim(int r, int i) {
     owner_[static_cast<std::size_t>(i)] = r;
+    unclaimed_[static_cast<std::size_t>(i)] = 0;
     robots_[static_cast<std::size_t>(r)].frontier.push_back(i);
     const Cell c = grid_.cell(i);
     --remaining_;
@@ -311,38 +314,51 @@ class Rpep {
 
   /// g_FG: the unclaimed free cell nearest the centroid of all unclaimed
   /// free cells, ties to the lower index. Searched in growing square rings
-  /// around the centroid, since it is almost always close by.
+  /// around the centroid, since it is almost always close by; only the
+  /// ring's cells inside the grid are visited, in the ring's order.
   int goal_cell() const {
-    const double cr = sum_row_ / remaining_;
-    const double cc = sum_col_ / remaining_;
-    const int r0 = static_cast<int>(std::lround(cr));
-    const int c0 = static_cast<int>(std::lround(cc));
-    int best = -1;
-    double best_d2 = std::numeric_limits<double>::max();
+    Nearest nearest{sum_row_ / remaining_, sum_col_ / remaining_};
+    const int r0 = static_cast<int>(std::lround(nearest.row));
+    const int c0 = static_cast<int>(std::lround(nearest.col));
     const int max_ring = std::max(grid_.rows(), grid_.cols());
     for (int ring = 0; ring <= max_ring; ++ring) {
-      if (best >= 0 && ring - 1 > std::sqrt(best_d2) + 1) break;
-      for (int row = r0 - ring; row <= r0 + ring; ++row) {
-        const bool edge_row = row == r0 - ring || row == r0 + ring;
-        for (int col = c0 - ring; col <= c0 + ring; col += (edge_row || ring == 0) ? 1 : 2 * ring) {
-          const Cell c{row, col};
-          if (!grid_.contains(c) || !unclaimed(grid_.index(c))) continue;
-          const double d2 = (row - cr) * (row - cr) + (col - cc) * (col - cc);
-          const int i = grid_.index(c);
-          if (d2 < best_d2 - 1e-9 || (std::abs(d2 - best_d2) <= 1e-9 && i < best)) {
-            best_d2 = d2;
-            best = i;
-          }
+      if (nearest.best >= 0 && ring - 1 > std::sqrt(nearest.best_d2) + 1) break;
+      const int col_lo = std::max(0, c0 - ring);
+      const int col_hi = std::min(grid_.cols() - 1, c0 + ring);
+      for (int row = std::max(0, r0 - ring); row <= std::min(grid_.rows() - 1, r0 + ring); ++row) {
+        if (ring == 0 || row == r0 - ring || row == r0 + ring) {
+          for (int col = col_lo; col <= col_hi; ++col) consider(nearest, row, col);
+          continue;
         }
+        if (c0 - ring >= 0) consider(nearest, row, c0 - ring);
+        if (c0 + ring < grid_.cols()) consider(nearest, row, c0 + ring);
       }
     }
-    return best;
+    return nearest.best;
+  }
+
+  struct Nearest {
+    double row;
+    double col;
+    int best = -1;
+    double best_d2 = std::numeric_limits<double>::max();
+  };
+
+  void consider(Nearest& nearest, int row, int col) const {
+    const int i = grid_.index({row, col});
+    if (!unclaimed(i)) return;
+    const double d2 = (row - nearest.row) * (row - nearest.row) + (col - nearest.col) * (col - nearest.col);
+    if (d2 < nearest.best_d2 - 1e-9 || (std::abs(d2 - nearest.best_d2) <= 1e-9 && i < nearest.best)) {
+      nearest.best_d2 = d2;
+      nearest.best = i;
+    }
   }
 
   const Grid& grid_;
   RpepParams params_;
   const Deadline& deadline_;
   std::vector<int> owner_;
+  std::vector<char> unclaimed_;  ///< free and not yet claimed, per cell
   std::vector<Explorer> robots_;
   std::vector<int> others_;
   int remaining_ = 0;
