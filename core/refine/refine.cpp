@@ -7,6 +7,7 @@
 #include <optional>
 #include <random>
 
+#include "core/partition/balanced_voronoi.hpp"
 #include "core/refine/area_path.hpp"
 
 namespace gridsweep {
@@ -31,6 +32,8 @@ constexpr int kAutoIterationsPerRobot = 150;
 constexpr double kAutoCellsReplanned = 4.0e6;
 /// Perturbations tried after the balancing converges, per robot.
 constexpr int kKicksPerRobot = 2;
+/// Search iterations per robot below which only the compact start is searched.
+constexpr int kRoomyIterationsPerRobot = 120;
 /// A chain's far end must finish sooner than its near end by at least this
 /// many cells' worth (blocks of four when the search keeps blocks whole).
 constexpr double kChainGapCells = 1.0;
@@ -99,6 +102,13 @@ struct State {
   }
 };
 
+/// A search's starting point: its plan, and the block alignment its moves
+/// keep whole (-1 for single cells).
+struct Start {
+  State state;
+  int parity = -1;
+};
+
 class Refiner {
  public:
   Refiner(const Problem& problem, const PlanOptions& options, const Deadline& deadline)
@@ -118,23 +128,39 @@ class Refiner {
       stats_.end_objective = stats_.start_objective;
       return original;
     }
-    // Two searches share the budget: one from the partition as given, one
-    // from that partition squared up to whole 2x2 blocks of the alignment
-    // the obstacles leave most blocks whole in, where cycle merging is
-    // exact; the better result wins.
-    // The polish and the passes after it keep a share of the budget of
-    // their own, so a search that uses all it may still ends polished.
+    // Three starts: the partition as given; that partition squared up to
+    // whole 2x2 blocks of the alignment the obstacles leave most blocks
+    // whole in, where cycle merging is exact; and compact sub-areas of the
+    // right sizes (a weighted Voronoi split) squared up the same way, since
+    // RPEP's regions, grown cell by cell, can be ragged enough that no
+    // local move straightens them. Each is searched with a sixth of the
+    // budget, then the best gets the rest. The polish and the passes after
+    // it keep a share of their own, so a search that uses all it may still
+    // ends polished.
     const int searches = std::max(0, budget_ - kFinishIterationsPerRobot * robots());
-    State given = initial;
-    improve_paths(given, PathEffort{{-1, -1, PathVariant::Kind::kAny}, true});
-    search(given, -1, searches / 2);
     const int parity = best_block_parity();
-    State squared = initial;
-    if (!out_of_budget()) {
-      square_up(squared, parity);
-      search(squared, parity, searches);
+    std::array<Start, 3> starts{Start{initial, -1}, Start{initial, parity}, Start{initial, parity}};
+    // On a budget too small for three descents to get far (large maps),
+    // the compact start alone: the others' descents start faster but end
+    // worse (den520d-k32 with 6000 iterations each: 1125, 984 and 963).
+    const bool roomy = searches >= kRoomyIterationsPerRobot * robots();
+    improve_paths(starts[0].state, PathEffort{{-1, -1, PathVariant::Kind::kAny}, true});
+    if (roomy) search(starts[0].state, -1, stats_.iterations + searches / 6);
+    if (roomy && !out_of_budget()) {
+      square_up(starts[1].state, parity);
+      search(starts[1].state, parity, stats_.iterations + searches / 6);
     }
-    State& best = squared.beats(given) && !squared.cost.empty() ? squared : given;
+    if (!out_of_budget()) {
+      starts[2].state.owner = partition_balanced_voronoi(problem_).owner;
+      square_up(starts[2].state, parity);
+      search(starts[2].state, parity, roomy ? stats_.iterations + searches / 6 : searches);
+    }
+    Start* best_start = &starts[0];
+    for (Start& start : starts) {
+      if (start.state.beats(best_start->state)) best_start = &start;
+    }
+    search(best_start->state, best_start->parity, searches);
+    State& best = best_start->state;
     improve_paths(best, PathEffort{{-1, -1, PathVariant::Kind::kAny}, true});
     polish_latest(best);
     rebalance_polished(best);

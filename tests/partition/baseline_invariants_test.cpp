@@ -8,6 +8,7 @@
 #include <functional>
 #include <string>
 
+#include "core/partition/balanced_voronoi.hpp"
 #include "core/partition/darp.hpp"
 #include "core/partition/voronoi.hpp"
 #include "partition_checks.hpp"
@@ -155,7 +156,8 @@ INSTANTIATE_TEST_SUITE_P(
     Baselines, BaselineInvariants,
     ::testing::Values(
         Partitioner{"darp", [](const Problem& p) { return partition_darp(p, short_darp_run(), 1, {}); }},
-        Partitioner{"voronoi", [](const Problem& p) { return partition_voronoi(p, {}); }}),
+        Partitioner{"voronoi", [](const Problem& p) { return partition_voronoi(p, {}); }},
+        Partitioner{"balanced_voronoi", [](const Problem& p) { return partition_balanced_voronoi(p); }}),
     partitioner_name);
 
 }  // namespace
