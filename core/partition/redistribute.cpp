@@ -549,6 +549,11 @@ class Redistribution {
   /// stage linear in the map on maps where sub-areas lock each other in
   /// (thin, interleaved RPEP regions), where more scanning buys little.
   static constexpr long long kWorkPerCell = 2000;
+  /// Counted in the scan units of the plain algorithm (each giver search 2,
+  /// each nearest-to-start search 1 and each articulation search 4 per
+  /// listed cell of the sub-area scanned), however little the caches above
+  /// actually scan: where the budget runs out decides the partition on large
+  /// maps, so it must not depend on how fast the scans are.
   long long work_ = 0;
   std::vector<long long> skip_until_;
   long long moves_ = 0;
