@@ -34,6 +34,8 @@ constexpr double kAutoCellsReplanned = 4.0e6;
 constexpr int kKicksPerRobot = 2;
 /// Search iterations per robot below which only the compact start is searched.
 constexpr int kRoomyIterationsPerRobot = 120;
+/// Iterations per robot of single-cell moves after a search on whole blocks.
+constexpr int kCellRoundIterationsPerRobot = 10;
 /// A chain's far end must finish sooner than its near end by at least this
 /// many cells' worth (blocks of four when the search keeps blocks whole).
 constexpr double kChainGapCells = 1.0;
@@ -159,7 +161,12 @@ class Refiner {
     for (Start& start : starts) {
       if (start.state.beats(best_start->state)) best_start = &start;
     }
-    search(best_start->state, best_start->parity, searches);
+    // Whole blocks cannot split an odd share of blocks evenly (8 robots
+    // on 340 blocks: 43 or 42 each); a last round of single-cell moves can.
+    const bool blocks = best_start->parity >= 0;
+    const int cell_round = blocks ? kCellRoundIterationsPerRobot * robots() : 0;
+    search(best_start->state, best_start->parity, std::max(stats_.iterations, searches - cell_round));
+    if (blocks) search(best_start->state, -1, searches);
     State& best = best_start->state;
     improve_paths(best, PathEffort{{-1, -1, PathVariant::Kind::kAny}, true});
     polish_latest(best);
