@@ -72,6 +72,16 @@ class Neighbourhoods {
   /// The index offset of kSteps[k].
   int step(unsigned k) const { return step4_[k]; }
 
+  /// The ring cells of i inside the grid; returns how many.
+  int ring_cells(int i, std::array<int, 9>& out) const {
+    const unsigned mask = inside8_[static_cast<std::size_t>(i)];
+    std::size_t n = 0;
+    for (std::size_t k = 0; k < 8; ++k) {
+      if ((mask >> k) & 1U) out[n++] = i + step8_[k];
+    }
+    return static_cast<int>(n);
+  }
+
   /// Bit k set when ring cell k of i lies in the grid and owner gives it r.
   unsigned ring_owned_by(int i, int r, const std::vector<int>& owner) const {
     const unsigned mask = inside8_[static_cast<std::size_t>(i)];
@@ -89,11 +99,13 @@ class Neighbourhoods {
   std::array<int, 8> step8_{};
 };
 
-/// One sub-area next to another, as the giver test of chain_to_larger sees it.
+/// One sub-area next to another, as the giver test of chain_to_larger sees
+/// it, counted over the pairs (cell of the other, non-start cell of this one
+/// next to it).
 struct Neighbour {
   int area = 0;
-  bool has_simple_cell = false;     ///< a bordering cell of it passes the 3x3 test
-  std::vector<int> cells_to_test;   ///< else its bordering cells, for the articulation test
+  int simple_pairs = 0;            ///< pairs whose cell of this one passes the 3x3 test
+  std::vector<int> cells_to_test;  ///< this one's cells of the other pairs, once per pair
 };
 
 /// A cell on the articulation search's stack.
@@ -101,11 +113,6 @@ struct DfsFrame {
   int cell;
   int parent;
   unsigned pending;  ///< free neighbours not yet looked at, as kSteps bits
-};
-
-struct NeighbourCache {
-  bool valid = false;
-  std::vector<Neighbour> neighbours;
 };
 
 class Redistribution {
@@ -122,7 +129,7 @@ class Redistribution {
     is_start_.assign(static_cast<std::size_t>(grid_.size()), 0);
     cuts_valid_.assign(static_cast<std::size_t>(n), false);
     has_given_.assign(static_cast<std::size_t>(n), false);
-    neighbour_cache_.resize(static_cast<std::size_t>(n));
+    neighbours_.resize(static_cast<std::size_t>(n));
     skip_until_.assign(static_cast<std::size_t>(n), 0);
     is_cut_.assign(static_cast<std::size_t>(grid_.size()), 0);
     order_.assign(static_cast<std::size_t>(grid_.size()), -1);
@@ -137,6 +144,11 @@ class Redistribution {
       explore_.push_back(problem.start_index(r));
       previous_.push_back(-1);
       is_start_[static_cast<std::size_t>(problem.start_index(r))] = 1;
+    }
+    std::array<int, 4> next{};
+    for (int i = 0; i < grid_.size(); ++i) {
+      const int m = owner(i) >= 0 ? neighbourhoods_.free_neighbours(i, next) : 0;
+      for (int k = 0; k < m; ++k) count_pair(i, next[static_cast<std::size_t>(k)], 1);
     }
     long long total = 0;
     for (int s : sizes_) total += s;
@@ -234,9 +246,9 @@ class Redistribution {
     // redistribution stops, and so the partition, stays the same.
     work_ += 2 * static_cast<long long>(live_cells(a).size());
     std::vector<int> givers;
-    for (const Neighbour& b : neighbours_of(a)) {
+    for (const Neighbour& b : neighbours_[static_cast<std::size_t>(a)]) {
       if (parent[static_cast<std::size_t>(b.area)] != -2) continue;
-      if (b.has_simple_cell || has_non_cut_cell(b)) givers.push_back(b.area);
+      if (b.simple_pairs > 0 || has_non_cut_cell(b)) givers.push_back(b.area);
     }
     return givers;
   }
@@ -247,54 +259,39 @@ class Redistribution {
                        [&](int j) { return is_cut_[static_cast<std::size_t>(j)] == 0; });
   }
 
-  /// The sub-areas owning a non-start cell next to a, in index order, each
-  /// with what the giver test needs. It depends only on the owners within
-  /// two cells of a, so it is kept until a transfer there (forget_neighbours).
-  const std::vector<Neighbour>& neighbours_of(int a) {
-    NeighbourCache& cache = neighbour_cache_[static_cast<std::size_t>(a)];
-    if (cache.valid) return cache.neighbours;
-    cache.valid = true;
-    cache.neighbours.clear();
-    std::vector<int> slot(static_cast<std::size_t>(robots()), -1);
-    std::array<int, 4> next{};
-    for (int i : boundary_[static_cast<std::size_t>(a)]) {
-      const int n = neighbourhoods_.free_neighbours(i, next);
-      for (int k = 0; k < n; ++k) {
-        const int j = next[static_cast<std::size_t>(k)];
-        const int b = owner(j);
-        if (b < 0 || b == a || is_start_[static_cast<std::size_t>(j)]) continue;
-        auto& at = slot[static_cast<std::size_t>(b)];
-        if (at < 0) {
-          at = static_cast<int>(cache.neighbours.size());
-          cache.neighbours.push_back({b, false, {}});
-        }
-        Neighbour& entry = cache.neighbours[static_cast<std::size_t>(at)];
-        if (entry.has_simple_cell) continue;
-        if (locally_simple(b, j)) {
-          entry.has_simple_cell = true;
-          entry.cells_to_test.clear();
-        } else {
-          entry.cells_to_test.push_back(j);
-        }
-      }
+  /// Adds (delta 1) or removes (-1) the pair of `from` and its neighbour
+  /// `cell` in the neighbours_ of from's sub-area, which lists the sub-areas
+  /// owning a non-start cell next to it in index order.
+  void count_pair(int from, int cell, int delta) {
+    const int a = owner(from);
+    const int b = owner(cell);
+    if (a < 0 || b < 0 || a == b || is_start_[static_cast<std::size_t>(cell)]) return;
+    auto& list = neighbours_[static_cast<std::size_t>(a)];
+    auto at = std::lower_bound(list.begin(), list.end(), b,
+                               [](const Neighbour& n, int area) { return n.area < area; });
+    if (at == list.end() || at->area != b) at = list.insert(at, Neighbour{b, 0, {}});
+    if (locally_simple(b, cell)) {
+      at->simple_pairs += delta;
+    } else if (delta > 0) {
+      at->cells_to_test.push_back(cell);
+    } else {
+      at->cells_to_test.erase(std::find(at->cells_to_test.begin(), at->cells_to_test.end(), cell));
     }
-    std::sort(cache.neighbours.begin(), cache.neighbours.end(),
-              [](const Neighbour& x, const Neighbour& y) { return x.area < y.area; });
-    return cache.neighbours;
+    if (at->simple_pairs == 0 && at->cells_to_test.empty()) list.erase(at);
   }
 
-  /// A transfer of cell changes what neighbours_of says for every sub-area
-  /// with a cell within two rows and columns of it (the 3x3 test of a cell
-  /// next to them reaches that far), and for the donor.
-  void forget_neighbours(int cell, int donor) {
-    neighbour_cache_[static_cast<std::size_t>(donor)].valid = false;
-    const Cell c = grid_.cell(cell);
-    for (int row = c.row - 2; row <= c.row + 2; ++row) {
-      for (int col = c.col - 2; col <= c.col + 2; ++col) {
-        if (!grid_.contains({row, col})) continue;
-        const int r = owner(grid_.index({row, col}));
-        if (r >= 0) neighbour_cache_[static_cast<std::size_t>(r)].valid = false;
-      }
+  /// Every pair a transfer of cell can change: those whose second cell is
+  /// cell or has it in its 3x3 ring.
+  void count_pairs_around(int cell, int delta) {
+    std::array<int, 9> around{};
+    const int m = neighbourhoods_.ring_cells(cell, around);
+    around[static_cast<std::size_t>(m)] = cell;
+    std::array<int, 4> next{};
+    for (int k = 0; k <= m; ++k) {
+      const int j = around[static_cast<std::size_t>(k)];
+      if (owner(j) < 0) continue;
+      const int n = neighbourhoods_.free_neighbours(j, next);
+      for (int q = 0; q < n; ++q) count_pair(next[static_cast<std::size_t>(q)], j, delta);
     }
   }
 
@@ -401,13 +398,14 @@ class Redistribution {
   void transfer(int receiver, int from, int cell) {
     const int donor = owner(cell);
     if (boundary_slot_[static_cast<std::size_t>(cell)] >= 0) leave_boundary(cell, donor);
+    count_pairs_around(cell, -1);
     owner_[static_cast<std::size_t>(cell)] = receiver;
+    count_pairs_around(cell, 1);
     update_boundary_around(cell);
     cells_[static_cast<std::size_t>(receiver)].push_back(cell);
     cuts_valid_[static_cast<std::size_t>(receiver)] = false;
     cuts_valid_[static_cast<std::size_t>(donor)] = false;
     has_given_[static_cast<std::size_t>(donor)] = true;
-    forget_neighbours(cell, donor);
     --sizes_[static_cast<std::size_t>(donor)];
     ++sizes_[static_cast<std::size_t>(receiver)];
     previous_[static_cast<std::size_t>(receiver)] = from;
@@ -531,7 +529,8 @@ class Redistribution {
   std::vector<std::vector<int>> cells_;
   std::vector<bool> cuts_valid_;
   std::vector<bool> has_given_;  ///< gave a cell away since its list was last pruned
-  std::vector<NeighbourCache> neighbour_cache_;
+  /// Per sub-area, the sub-areas next to it, kept up to date by transfer().
+  std::vector<std::vector<Neighbour>> neighbours_;
   /// Each sub-area's cells that border another sub-area, in no order, and
   /// each cell's place in its owner's list (-1 when not listed).
   std::vector<std::vector<int>> boundary_;
