@@ -134,8 +134,7 @@ class Redistribution {
     is_cut_.assign(static_cast<std::size_t>(grid_.size()), 0);
     order_.assign(static_cast<std::size_t>(grid_.size()), -1);
     low_.assign(static_cast<std::size_t>(grid_.size()), 0);
-    boundary_.resize(static_cast<std::size_t>(n));
-    boundary_slot_.assign(static_cast<std::size_t>(grid_.size()), -1);
+    on_boundary_.assign(static_cast<std::size_t>(grid_.size()), 0);
     for (int i = 0; i < grid_.size(); ++i) {
       if (owner(i) >= 0) cells_[static_cast<std::size_t>(owner(i))].push_back(i);
       update_boundary(i);
@@ -345,7 +344,7 @@ class Redistribution {
     for (int i : live_cells(receiver)) {
       // Inner cells give no candidate; the list order of the rest decides
       // which of two equal candidates the sort puts first.
-      if (boundary_slot_[static_cast<std::size_t>(i)] < 0) continue;
+      if (on_boundary_[static_cast<std::size_t>(i)] == 0) continue;
       const int n = neighbourhoods_.free_neighbours(i, next);
       for (int k = 0; k < n; ++k) {
         const int j = next[static_cast<std::size_t>(k)];
@@ -397,7 +396,6 @@ class Redistribution {
 
   void transfer(int receiver, int from, int cell) {
     const int donor = owner(cell);
-    if (boundary_slot_[static_cast<std::size_t>(cell)] >= 0) leave_boundary(cell, donor);
     count_pairs_around(cell, -1);
     owner_[static_cast<std::size_t>(cell)] = receiver;
     count_pairs_around(cell, 1);
@@ -431,24 +429,7 @@ class Redistribution {
   }
 
   void update_boundary(int cell) {
-    const bool listed = boundary_slot_[static_cast<std::size_t>(cell)] >= 0;
-    if (borders_other_area(cell) == listed) return;
-    if (listed) {
-      leave_boundary(cell, owner(cell));
-      return;
-    }
-    auto& list = boundary_[static_cast<std::size_t>(owner(cell))];
-    boundary_slot_[static_cast<std::size_t>(cell)] = static_cast<int>(list.size());
-    list.push_back(cell);
-  }
-
-  void leave_boundary(int cell, int r) {
-    auto& list = boundary_[static_cast<std::size_t>(r)];
-    const int slot = boundary_slot_[static_cast<std::size_t>(cell)];
-    list[static_cast<std::size_t>(slot)] = list.back();
-    boundary_slot_[static_cast<std::size_t>(list.back())] = slot;
-    list.pop_back();
-    boundary_slot_[static_cast<std::size_t>(cell)] = -1;
+    on_boundary_[static_cast<std::size_t>(cell)] = borders_other_area(cell) ? 1 : 0;
   }
 
   /// A transfer changes whether cell and its 4-neighbours border another
@@ -531,10 +512,7 @@ class Redistribution {
   std::vector<bool> has_given_;  ///< gave a cell away since its list was last pruned
   /// Per sub-area, the sub-areas next to it, kept up to date by transfer().
   std::vector<std::vector<Neighbour>> neighbours_;
-  /// Each sub-area's cells that border another sub-area, in no order, and
-  /// each cell's place in its owner's list (-1 when not listed).
-  std::vector<std::vector<int>> boundary_;
-  std::vector<int> boundary_slot_;
+  std::vector<char> on_boundary_;  ///< per cell: borders another sub-area
   std::vector<char> is_cut_;
   std::vector<int> order_;
   std::vector<int> low_;
