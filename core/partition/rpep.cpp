@@ -191,6 +191,11 @@ class Rpep {
         candidates.push_back(next[static_cast<std::size_t>(k)]);
     }
     if (candidates.empty()) return false;
+    // The reward only ranks candidates, so a lone one needs none.
+    if (candidates.size() == 1) {
+      move_to(r, e.current, candidates.front());
+      return true;
+    }
     others_.clear();
     for (std::size_t j = 0; j < robots_.size(); ++j) {
       if (static_cast<int>(j) != r) others_.push_back(robots_[j].current);
