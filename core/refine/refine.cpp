@@ -139,15 +139,17 @@ class Refiner {
     // budget, then the best gets the rest. The polish and the passes after
     // it keep a share of their own, so a search that uses all it may still
     // ends polished.
-    const int searches = std::max(0, budget_ - kFinishIterationsPerRobot * robots());
+    const int searches = budget_ - std::min(kFinishIterationsPerRobot * robots(), budget_ / 4);
     const int parity = best_block_parity();
     std::array<Start, 3> starts{Start{initial, -1}, Start{initial, parity}, Start{initial, parity}};
     // On a budget too small for three descents to get far (large maps),
     // the compact start alone: the others' descents start faster but end
     // worse (den520d-k32 with 6000 iterations each: 1125, 984 and 963).
     const bool roomy = searches >= kRoomyIterationsPerRobot * robots();
-    improve_paths(starts[0].state, PathEffort{{-1, -1, PathVariant::Kind::kAny}, true});
-    if (roomy) search(starts[0].state, -1, stats_.iterations + searches / 6);
+    if (roomy) {
+      improve_paths(starts[0].state, PathEffort{{-1, -1, PathVariant::Kind::kAny}, true});
+      search(starts[0].state, -1, stats_.iterations + searches / 6);
+    }
     if (roomy && !out_of_budget()) {
       square_up(starts[1].state, parity);
       search(starts[1].state, parity, stats_.iterations + searches / 6);
@@ -168,7 +170,7 @@ class Refiner {
     search(best_start->state, best_start->parity, std::max(stats_.iterations, searches - cell_round));
     if (blocks) search(best_start->state, -1, searches);
     State& best = best_start->state;
-    improve_paths(best, PathEffort{{-1, -1, PathVariant::Kind::kAny}, true});
+    improve_paths(best, PathEffort{{-1, -1, PathVariant::Kind::kAny}, walks_worth_it()});
     polish_latest(best);
     rebalance_polished(best);
     turn_less(best);
@@ -248,6 +250,11 @@ class Refiner {
     }
   }
 
+  /// Whether the finishing re-plans try matched cycles and the rotation
+  /// walk too: on sub-areas too large to polish they cost seconds on a
+  /// 512x512 map and win little over cycle merging.
+  bool walks_worth_it() const { return grid_.free_count() <= refine_detail::kMaxPolishCells * robots(); }
+
   /// The latest robot's path is shortened by an iterated local search,
   /// then the next latest one's, until the latest robot is one already
   /// polished: the others finish sooner anyway, and keep paths that turn
@@ -310,7 +317,7 @@ class Refiner {
       // A robot whose path only polishing made short enough may find a
       // walk polished no further than needed, which turns less.
       const PathEffort effort{{-1, -1, PathVariant::Kind::kAny},
-                              true,
+                              walks_worth_it(),
                               makespan,
                               polished_[i] ? kPolishKicks : -1,
                               polish_seed(r)};
