@@ -150,11 +150,12 @@ class Refiner {
       improve_paths(starts[0].state, PathEffort{{-1, -1, PathVariant::Kind::kAny}, true});
       search(starts[0].state, -1, stats_.iterations + searches / 6);
     }
-    if (roomy && !out_of_budget()) {
+    // Squaring up re-plans every path, an iteration each.
+    if (roomy && affords(robots())) {
       square_up(starts[1].state, parity);
       search(starts[1].state, parity, stats_.iterations + searches / 6);
     }
-    if (!out_of_budget()) {
+    if (affords(robots())) {
       starts[2].state.owner = partition_balanced_voronoi(problem_).owner;
       square_up(starts[2].state, parity);
       search(starts[2].state, parity, roomy ? stats_.iterations + searches / 6 : searches);
@@ -208,6 +209,9 @@ class Refiner {
     s.variant.assign(static_cast<std::size_t>(robots()), PathVariant{0, 1, PathVariant::Kind::kCycles});
     return s;
   }
+
+  /// Whether n more iterations fit the budget and the deadline.
+  bool affords(int n) { return stats_.iterations + n <= budget_ && !out_of_budget(); }
 
   bool out_of_budget() {
     if (stats_.iterations >= budget_) return true;
