@@ -113,6 +113,8 @@ struct DfsFrame {
   int cell;
   int parent;
   unsigned pending;  ///< free neighbours not yet looked at, as kSteps bits
+  int order;         ///< when the search reached the cell
+  int low;           ///< the earliest order reachable from the cell's subtree by one back edge
 };
 
 class Redistribution {
@@ -133,7 +135,6 @@ class Redistribution {
     skip_until_.assign(static_cast<std::size_t>(n), 0);
     is_cut_.assign(static_cast<std::size_t>(grid_.size()), 0);
     order_.assign(static_cast<std::size_t>(grid_.size()), -1);
-    low_.assign(static_cast<std::size_t>(grid_.size()), 0);
     on_boundary_.assign(static_cast<std::size_t>(grid_.size()), 0);
     for (int i = 0; i < grid_.size(); ++i) {
       if (owner(i) >= 0) cells_[static_cast<std::size_t>(owner(i))].push_back(i);
@@ -469,9 +470,10 @@ class Redistribution {
     const int root = problem_.start_index(donor);
     int clock = 0;
     int root_children = 0;
-    dfs_stack_.assign(1, {root, -1, neighbourhoods_.free_mask(root)});
+    order_[static_cast<std::size_t>(root)] = clock;
+    dfs_stack_.assign(1, {root, -1, neighbourhoods_.free_mask(root), clock, clock});
+    ++clock;
     std::vector<DfsFrame>& stack = dfs_stack_;
-    order_[static_cast<std::size_t>(root)] = low_[static_cast<std::size_t>(root)] = clock++;
     while (!stack.empty()) {
       DfsFrame& f = stack.back();
       if (f.pending != 0) {
@@ -480,23 +482,21 @@ class Redistribution {
         if (owner(j) != donor || j == f.parent) continue;
         auto& oj = order_[static_cast<std::size_t>(j)];
         if (oj < 0) {
-          oj = low_[static_cast<std::size_t>(j)] = clock++;
+          oj = clock;
           if (f.cell == root) ++root_children;
-          stack.push_back({j, f.cell, neighbourhoods_.free_mask(j)});
+          stack.push_back({j, f.cell, neighbourhoods_.free_mask(j), clock, clock});
+          ++clock;
         } else {
-          low_[static_cast<std::size_t>(f.cell)] = std::min(low_[static_cast<std::size_t>(f.cell)], oj);
+          f.low = std::min(f.low, oj);
         }
         continue;
       }
       const DfsFrame done = f;
       stack.pop_back();
       if (stack.empty()) break;
-      const int p = done.parent;
-      low_[static_cast<std::size_t>(p)] =
-          std::min(low_[static_cast<std::size_t>(p)], low_[static_cast<std::size_t>(done.cell)]);
-      if (p != root && low_[static_cast<std::size_t>(done.cell)] >= order_[static_cast<std::size_t>(p)]) {
-        is_cut_[static_cast<std::size_t>(p)] = 1;
-      }
+      DfsFrame& parent = stack.back();
+      parent.low = std::min(parent.low, done.low);
+      if (parent.cell != root && done.low >= parent.order) is_cut_[static_cast<std::size_t>(parent.cell)] = 1;
     }
     if (root_children > 1) is_cut_[static_cast<std::size_t>(root)] = 1;
   }
@@ -515,7 +515,6 @@ class Redistribution {
   std::vector<char> on_boundary_;  ///< per cell: borders another sub-area
   std::vector<char> is_cut_;
   std::vector<int> order_;
-  std::vector<int> low_;
   std::vector<DfsFrame> dfs_stack_;
   std::vector<int> explore_;
   std::vector<int> previous_;
