@@ -137,8 +137,8 @@ class Refiner {
     // RPEP's regions, grown cell by cell, can be ragged enough that no
     // local move straightens them. Each is searched with a sixth of the
     // budget, then the best gets the rest. The polish and the passes after
-    // it keep a share of their own, so a search that uses all it may still
-    // ends polished.
+    // it keep a share of their own (at most a quarter), so a search that
+    // uses all it may use is still followed by them.
     const int searches = budget_ - std::min(kFinishIterationsPerRobot * robots(), budget_ / 4);
     const int parity = best_block_parity();
     std::array<Start, 3> starts{Start{initial, -1}, Start{initial, parity}, Start{initial, parity}};
