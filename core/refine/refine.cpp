@@ -623,7 +623,7 @@ class Refiner {
       // to shift a few cells, not to empty a robot in the middle.
       for (int attempt = 0; attempt < kChainSeedTries; ++attempt) {
         moved = pick_cells(next, from, to, k, blob || attempt > 0, taken);
-        if (moved.size() <= static_cast<std::size_t>(2 * k + 4)) break;
+        if (moved.size() <= 2 * static_cast<std::size_t>(k) + 4) break;
         moved.clear();
       }
       if (moved.empty()) return std::nullopt;

@@ -261,7 +261,7 @@ class WalkPolisher {
     int best_delta = d(order_.back(), city);
     for (int p = 0; p + 1 < count; ++p) {
       const int a = order_[static_cast<std::size_t>(p)];
-      const int b = order_[static_cast<std::size_t>(p + 1)];
+      const int b = order_[static_cast<std::size_t>(p) + 1];
       const int delta = d(a, city) + d(city, b) - d(a, b);
       if (delta < best_delta) {
         best_delta = delta;
