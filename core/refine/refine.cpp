@@ -130,26 +130,24 @@ class Refiner {
       stats_.end_objective = stats_.start_objective;
       return original;
     }
-    // Three starts: the partition as given; that partition squared up to
-    // whole 2x2 blocks of the alignment the obstacles leave most blocks
-    // whole in, where cycle merging is exact; and compact sub-areas of the
-    // right sizes (a weighted Voronoi split) squared up the same way, since
+    // Two starts are searched: the partition squared up to whole 2x2
+    // blocks of the alignment the obstacles leave most blocks whole in,
+    // where cycle merging is exact, and compact sub-areas of the right
+    // sizes (a weighted Voronoi split) squared up the same way, since
     // RPEP's regions, grown cell by cell, can be ragged enough that no
-    // local move straightens them. Each is searched with a sixth of the
-    // budget, then the best gets the rest. The polish and the passes after
-    // it keep a share of their own (at most a quarter), so a search that
-    // uses all it may use is still followed by them.
+    // local move straightens them. Each gets a sixth of the budget, then
+    // the better (or the plan as given, should both be worse) the rest.
+    // Searching the plan as given as a third start won 5 of 66 runs (22
+    // maps, 3 seeds) and made the mean no better. The polish and the
+    // passes after it keep a share of their own (at most a quarter), so a
+    // search that uses all it may use is still followed by them.
     const int searches = budget_ - std::min(kFinishIterationsPerRobot * robots(), budget_ / 4);
     const int parity = best_block_parity();
     std::array<Start, 3> starts{Start{initial, -1}, Start{initial, parity}, Start{initial, parity}};
-    // On a budget too small for three descents to get far (large maps),
-    // the compact start alone: the others' descents start faster but end
-    // worse (den520d-k32 with 6000 iterations each: 1125, 984 and 963).
+    // On a budget too small for two descents to get far (large maps), the
+    // compact start alone: the squared one starts faster but ends worse
+    // (den520d-k32 with 6000 iterations each: 984 against 963).
     const bool roomy = searches >= kRoomyIterationsPerRobot * robots();
-    if (roomy) {
-      improve_paths(starts[0].state, PathEffort{{-1, -1, PathVariant::Kind::kAny}, true});
-      search(starts[0].state, -1, stats_.iterations + searches / 6);
-    }
     // Squaring up re-plans every path, an iteration each.
     if (roomy && affords(robots())) {
       square_up(starts[1].state, parity);
