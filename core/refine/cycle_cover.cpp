@@ -55,12 +55,12 @@ class CycleCover {
       prev = &c;
     }
     link(*prev, first);
-    members_[at(first)] = std::vector<int>(ring);
+    size_[at(first)] = static_cast<int>(ring.size());
   }
 
   /// Every aligned 2x2 block inside the area is a clockwise 4-cycle.
   void make_blocks() {
-    members_.assign(static_cast<std::size_t>(grid_.size()), {});
+    size_.assign(static_cast<std::size_t>(grid_.size()), 0);
     const int cols = grid_.cols();
     for (int r = 0; r + 1 < grid_.rows(); r += 2) {
       for (int c = 0; c + 1 < cols; c += 2) {
@@ -178,8 +178,14 @@ class CycleCover {
     pred_[at(to)] = from;
   }
 
+  /// Turns a cycle round, walking it once (after the swap at x, the cell
+  /// that followed x is its predecessor).
   void reverse(int root) {
-    for (int x : members_[at(root)]) std::swap(succ_[at(x)], pred_[at(x)]);
+    int x = root;
+    do {
+      std::swap(succ_[at(x)], pred_[at(x)]);
+      x = pred_[at(x)];
+    } while (x != root);
   }
 
   bool has_edge(int from, int to) const { return succ_[at(from)] == to; }
@@ -194,7 +200,7 @@ class CycleCover {
     // Joining needs the two edges to run opposite ways: u->v with y->x, or
     // v->u with x->y. Turn the smaller cycle round when they do not.
     const bool opposite = (has_edge(u, v) && has_edge(y, x)) || (has_edge(v, u) && has_edge(x, y));
-    if (!opposite) reverse(members_[at(a)].size() < members_[at(b)].size() ? a : b);
+    if (!opposite) reverse(size_[at(a)] < size_[at(b)] ? a : b);
     if (has_edge(u, v) && has_edge(y, x)) {
       link(u, x);
       link(y, v);
@@ -202,11 +208,8 @@ class CycleCover {
       link(v, y);
       link(x, u);
     }
-    if (members_[at(a)].size() < members_[at(b)].size()) std::swap(a, b);
-    std::vector<int>& big = members_[at(a)];
-    std::vector<int>& small = members_[at(b)];
-    big.insert(big.end(), small.begin(), small.end());
-    std::vector<int>().swap(small);
+    if (size_[at(a)] < size_[at(b)]) std::swap(a, b);
+    size_[at(a)] += size_[at(b)];
     root_[at(b)] = a;
     return true;
   }
@@ -373,11 +376,11 @@ class CycleCover {
   const LocalArea& area_;
   const Grid& grid_;
   bool rows_first_;
-  bool augment_;                           ///< pair single cells by augmenting paths too
-  std::vector<int> succ_;                  ///< next cell on its cycle, -1 while on none
-  std::vector<int> pred_;                  ///< previous cell on its cycle
-  std::vector<int> root_;                  ///< union-find parent of each cell's cycle
-  std::vector<std::vector<int>> members_;  ///< cells of each cycle, at its root
+  bool augment_;           ///< pair single cells by augmenting paths too
+  std::vector<int> succ_;  ///< next cell on its cycle, -1 while on none
+  std::vector<int> pred_;  ///< previous cell on its cycle
+  std::vector<int> root_;  ///< union-find parent of each cell's cycle
+  std::vector<int> size_;  ///< cells of each cycle, at its root
   std::vector<char> done_;
   std::vector<int> mate_;  ///< domino partner of each loose cell, -1 when single
   std::vector<int> seen_;
