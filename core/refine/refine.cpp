@@ -34,6 +34,8 @@ constexpr double kAutoCellsReplanned = 4.0e6;
 constexpr int kKicksPerRobot = 2;
 /// Search iterations per robot below which only the compact start is searched.
 constexpr int kRoomyIterationsPerRobot = 120;
+/// Search iterations per free cell from which the plan as given is searched too.
+constexpr int kAmpleIterationsPerCell = 2;
 /// Iterations per robot of single-cell moves after a search on whole blocks.
 constexpr int kCellRoundIterationsPerRobot = 10;
 /// A chain's far end must finish sooner than its near end by at least this
@@ -148,6 +150,13 @@ class Refiner {
     // compact start alone: the squared one starts faster but ends worse
     // (den520d-k32 with 6000 iterations each: 984 against 963).
     const bool roomy = searches >= kRoomyIterationsPerRobot * robots();
+    // On small maps the budget is ample and the plan as given is searched
+    // too: whole blocks fit a few dozen cells badly (docs' 6x9 mixed-fleet
+    // example finishes at 14 from it, at 16 from the other two).
+    if (searches >= kAmpleIterationsPerCell * grid_.free_count()) {
+      improve_paths(starts[0].state, PathEffort{{-1, -1, PathVariant::Kind::kAny}, true});
+      search(starts[0].state, -1, stats_.iterations + searches / 6);
+    }
     // Squaring up re-plans every path, an iteration each.
     if (roomy && affords(robots())) {
       square_up(starts[1].state, parity);
