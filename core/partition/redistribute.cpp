@@ -13,7 +13,8 @@ namespace {
 
 /// The 3x3 ring around a cell, clockwise from the top-left corner; side
 /// cells have odd positions.
-inline constexpr std::array<Cell, 8> kRing{{{-1, -1}, {-1, 0}, {-1, 1}, {0, 1}, {1, 1}, {1, 0}, {1, -1}, {0, -1}}};
+inline constexpr std::array<Cell, 8> kRing{
+    {{-1, -1}, {-1, 0}, {-1, 1}, {0, 1}, {1, 1}, {1, 0}, {1, -1}, {0, -1}}};
 
 /// Whether a cell's owned ring cells (bit k for ring position k) stay
 /// connected to each other without the cell: there is no gap, or at most one
@@ -49,10 +50,12 @@ class Neighbourhoods {
     for (int i = 0; i < grid.size(); ++i) {
       const Cell c = grid.cell(i);
       for (std::size_t k = 0; k < 4; ++k) {
-        if (grid.is_free({c.row + kSteps[k].row, c.col + kSteps[k].col})) free4_[static_cast<std::size_t>(i)] |= 1U << k;
+        if (grid.is_free({c.row + kSteps[k].row, c.col + kSteps[k].col}))
+          free4_[static_cast<std::size_t>(i)] |= 1U << k;
       }
       for (std::size_t k = 0; k < 8; ++k) {
-        if (grid.contains({c.row + kRing[k].row, c.col + kRing[k].col})) inside8_[static_cast<std::size_t>(i)] |= 1U << k;
+        if (grid.contains({c.row + kRing[k].row, c.col + kRing[k].col}))
+          inside8_[static_cast<std::size_t>(i)] |= 1U << k;
       }
     }
   }
