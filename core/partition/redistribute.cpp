@@ -90,7 +90,9 @@ class Neighbourhoods {
     const unsigned mask = inside8_[static_cast<std::size_t>(i)];
     unsigned owned = 0;
     for (std::size_t k = 0; k < 8; ++k) {
-      if (((mask >> k) & 1U) && owner[static_cast<std::size_t>(i + step8_[k])] == r) owned |= 1U << k;
+      if (((mask >> k) & 1U) == 0) continue;
+      const int cell = i + step8_[k];
+      if (owner[static_cast<std::size_t>(cell)] == r) owned |= 1U << k;
     }
     return owned;
   }

@@ -96,7 +96,8 @@ class DistanceField {
 
   std::size_t padded(int cell) const {
     const int row = cell / cols_;
-    return static_cast<std::size_t>((row + 1) * width_ + (cell - row * cols_) + 1);
+    const int index = (row + 1) * width_ + (cell - row * cols_) + 1;
+    return static_cast<std::size_t>(index);
   }
   int distance_at(std::size_t at) const {
     const int value = reached_[at];
