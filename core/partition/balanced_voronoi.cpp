@@ -19,8 +19,8 @@ constexpr int kStaleRounds = 8;
 
 class BalancedVoronoi {
  public:
-  explicit BalancedVoronoi(const Problem& problem)
-      : problem_(problem), grid_(problem.grid()), robots_(problem.robot_count()) {
+  BalancedVoronoi(const Problem& problem, const Deadline& deadline)
+      : problem_(problem), grid_(problem.grid()), robots_(problem.robot_count()), deadline_(deadline) {
     weight_.assign(static_cast<std::size_t>(robots_), 0.0);
     key_.assign(static_cast<std::size_t>(grid_.size()), 0.0);
     queue_.reserve(static_cast<std::size_t>(grid_.free_count()));
@@ -33,6 +33,7 @@ class BalancedVoronoi {
   }
 
   Partition run() {
+    deadline_.check();
     Partition best = assign();
     double best_error = imbalance(best);
     Partition current = best;
@@ -45,6 +46,7 @@ class BalancedVoronoi {
     double step = kFirstStep * std::sqrt(std::max(mean_target, 1.0));
     int stale = 0;
     for (int round = 0; round < kRounds && best_error > 0.0 && step > kSmallestStep; ++round) {
+      deadline_.check();
       const std::vector<int> sizes = current.area_sizes(robots_);
       for (int r = 0; r < robots_; ++r) {
         const double excess = sizes[static_cast<std::size_t>(r)] - target_[static_cast<std::size_t>(r)];
@@ -128,6 +130,7 @@ class BalancedVoronoi {
   const Problem& problem_;
   const Grid& grid_;
   int robots_;
+  const Deadline& deadline_;
   std::vector<double> weight_;
   std::vector<double> target_;
   std::vector<double> key_;
@@ -136,6 +139,8 @@ class BalancedVoronoi {
 
 }  // namespace
 
-Partition partition_balanced_voronoi(const Problem& problem) { return BalancedVoronoi(problem).run(); }
+Partition partition_balanced_voronoi(const Problem& problem, const Deadline& deadline) {
+  return BalancedVoronoi(problem, deadline).run();
+}
 
 }  // namespace gridsweep

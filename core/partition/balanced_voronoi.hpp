@@ -1,5 +1,6 @@
 #pragma once
 
+#include "core/deadline.hpp"
 #include "core/partition/partition.hpp"
 #include "core/problem.hpp"
 
@@ -15,6 +16,7 @@ namespace gridsweep {
 /// weight moves a boundary a whole diagonal of cells at a time, and a
 /// doorway lets a sub-area spill into a room at once. Cells no start reaches are left kNoOwner. Each of
 /// its 200 rounds is one pass over the map, whatever the number of robots.
-Partition partition_balanced_voronoi(const Problem& problem);
+/// Throws DeadlineExceeded when the deadline passes (checked every round).
+Partition partition_balanced_voronoi(const Problem& problem, const Deadline& deadline);
 
 }  // namespace gridsweep

@@ -162,8 +162,7 @@ class Refiner {
       square_up(starts[1].state, parity);
       search(starts[1].state, parity, stats_.iterations + searches / 6);
     }
-    if (affords(robots())) {
-      starts[2].state.owner = partition_balanced_voronoi(problem_).owner;
+    if (affords(robots()) && compact_owners(starts[2].state.owner)) {
       square_up(starts[2].state, parity);
       search(starts[2].state, parity, roomy ? stats_.iterations + searches / 6 : searches);
     }
@@ -215,6 +214,18 @@ class Refiner {
     }
     s.variant.assign(static_cast<std::size_t>(robots()), PathVariant{0, 1, PathVariant::Kind::kCycles});
     return s;
+  }
+
+  /// The compact start's owners; false, owner untouched, when the deadline
+  /// passes while the weighted Voronoi split is being tuned.
+  bool compact_owners(std::vector<int>& owner) {
+    try {
+      owner = partition_balanced_voronoi(problem_, deadline_).owner;
+      return true;
+    } catch (const DeadlineExceeded&) {
+      stats_.stopped_by_time = true;
+      return false;
+    }
   }
 
   /// Whether n more iterations fit the budget and the deadline.

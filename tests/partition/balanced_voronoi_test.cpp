@@ -24,7 +24,7 @@ TEST(BalancedVoronoi, NeverMoreUnevenThanThePlainSplit) {
   for (int seed = 1; seed <= maps; ++seed) {
     const Problem problem = random_problem(static_cast<std::uint64_t>(seed));
     const double plain = worst_share_deviation(problem, partition_voronoi(problem, {}));
-    const double weighted = worst_share_deviation(problem, partition_balanced_voronoi(problem));
+    const double weighted = worst_share_deviation(problem, partition_balanced_voronoi(problem, {}));
     EXPECT_LE(weighted, std::max(plain, 1.0) + 1e-9) << "map seed " << seed;
     if (weighted + 2.0 < plain) ++evener;
   }
@@ -50,7 +50,7 @@ TEST(BalancedVoronoi, EvensOutAnOpenMap) {
 ...........................
 3..........................
 )");
-  const Partition partition = partition_balanced_voronoi(problem);
+  const Partition partition = partition_balanced_voronoi(problem, {});
   ASSERT_TRUE(testing_support::is_valid_partition(problem, partition));
   const double fair = static_cast<double>(problem.grid().free_count()) / problem.robot_count();
   EXPECT_LE(worst_share_deviation(problem, partition), 0.15 * fair);
@@ -61,7 +61,7 @@ TEST(BalancedVoronoi, EvensOutAnOpenMap) {
 TEST(BalancedVoronoi, FasterRobotsGetMore) {
   const Grid grid(20, 20, std::vector<bool>(400, false));
   Problem problem(grid, {Robot{"r0", Cell{0, 0}, 2.0}, Robot{"r1", Cell{19, 19}, 1.0}});
-  const std::vector<int> sizes = partition_balanced_voronoi(problem).area_sizes(2);
+  const std::vector<int> sizes = partition_balanced_voronoi(problem, {}).area_sizes(2);
   EXPECT_GT(sizes[0], sizes[1] * 3 / 2);
 }
 

@@ -138,6 +138,7 @@ TEST_P(BaselineInvariants, PassedDeadlineThrows) {
   const Deadline passed = Deadline::after(std::chrono::milliseconds(-1));
   const auto run = [&] {
     if (GetParam().name == "darp") return partition_darp(problem, DarpParams{}, 1, passed);
+    if (GetParam().name == "balanced_voronoi") return partition_balanced_voronoi(problem, passed);
     return partition_voronoi(problem, passed);
   };
   EXPECT_THROW(run(), DeadlineExceeded);
@@ -157,7 +158,7 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(
         Partitioner{"darp", [](const Problem& p) { return partition_darp(p, short_darp_run(), 1, {}); }},
         Partitioner{"voronoi", [](const Problem& p) { return partition_voronoi(p, {}); }},
-        Partitioner{"balanced_voronoi", [](const Problem& p) { return partition_balanced_voronoi(p); }}),
+        Partitioner{"balanced_voronoi", [](const Problem& p) { return partition_balanced_voronoi(p, {}); }}),
     partitioner_name);
 
 }  // namespace
