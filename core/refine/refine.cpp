@@ -6,6 +6,8 @@
 #include <numeric>
 #include <optional>
 #include <random>
+#include <tuple>
+#include <utility>
 
 #include "core/partition/balanced_voronoi.hpp"
 #include "core/refine/area_path.hpp"
@@ -14,7 +16,6 @@ namespace gridsweep {
 
 namespace {
 
-using refine_detail::better;
 using refine_detail::better_within;
 using refine_detail::cost_of;
 using refine_detail::PathCost;
@@ -259,16 +260,23 @@ class Refiner {
   void improve_paths(State& s, const PathEffort& effort) {
     for (int r = 0; r < robots(); ++r) {
       if (out_of_budget()) return;
-      ++stats_.iterations;
-      CoveragePath path =
-          plan_area_path(grid_, s.cells[static_cast<std::size_t>(r)], problem_.start_index(r),
-                         options_.turn_cost, speed(r), effort, &s.variant[static_cast<std::size_t>(r)]);
-      const PathCost cost = cost_of(path, options_.turn_cost, speed(r));
-      if (better(cost, s.cost[static_cast<std::size_t>(r)])) {
-        s.paths[static_cast<std::size_t>(r)] = std::move(path);
-        s.cost[static_cast<std::size_t>(r)] = cost;
-        ++stats_.accepted;
-      }
+      replan(s, r, effort);
+    }
+  }
+
+  /// Robot r's sub-area planned again at `effort`; the path replaces r's
+  /// when better_within(..., effort.turns_within) says so (plain better()
+  /// when turns_within is 0). One iteration.
+  void replan(State& s, int r, const PathEffort& effort) {
+    ++stats_.iterations;
+    const auto i = static_cast<std::size_t>(r);
+    CoveragePath path = plan_area_path(grid_, s.cells[i], problem_.start_index(r), options_.turn_cost,
+                                       speed(r), effort, &s.variant[i]);
+    const PathCost cost = cost_of(path, options_.turn_cost, speed(r));
+    if (better_within(cost, s.cost[i], effort.turns_within)) {
+      s.paths[i] = std::move(path);
+      s.cost[i] = cost;
+      ++stats_.accepted;
     }
   }
 
@@ -292,16 +300,7 @@ class Refiner {
       const auto i = static_cast<std::size_t>(r);
       if (polished_[i] != 0) return;
       polished_[i] = 1;
-      ++stats_.iterations;
-      const PathEffort effort{{-1, -1, PathVariant::Kind::kAny}, true, 0.0, kPolishKicks, polish_seed(r)};
-      CoveragePath path = plan_area_path(grid_, s.cells[i], problem_.start_index(r), options_.turn_cost,
-                                         speed(r), effort, &s.variant[i]);
-      const PathCost cost = cost_of(path, options_.turn_cost, speed(r));
-      if (better(cost, s.cost[i])) {
-        s.paths[i] = std::move(path);
-        s.cost[i] = cost;
-        ++stats_.accepted;
-      }
+      replan(s, r, PathEffort{{-1, -1, PathVariant::Kind::kAny}, true, 0.0, kPolishKicks, polish_seed(r)});
     }
   }
 
@@ -334,22 +333,14 @@ class Refiner {
     const double makespan = s.objective();
     for (int r = 0; r < robots(); ++r) {
       if (out_of_budget()) return;
-      ++stats_.iterations;
-      const auto i = static_cast<std::size_t>(r);
       // A robot whose path only polishing made short enough may find a
       // walk polished no further than needed, which turns less.
-      const PathEffort effort{{-1, -1, PathVariant::Kind::kAny},
-                              walks_worth_it(),
-                              makespan,
-                              polished_[i] ? kPolishKicks : -1,
-                              polish_seed(r)};
-      CoveragePath path = plan_area_path(grid_, s.cells[i], problem_.start_index(r), options_.turn_cost,
-                                         speed(r), effort, &s.variant[i]);
-      const PathCost cost = cost_of(path, options_.turn_cost, speed(r));
-      if (better_within(cost, s.cost[i], makespan)) {
-        s.paths[i] = std::move(path);
-        s.cost[i] = cost;
-      }
+      replan(s, r,
+             PathEffort{{-1, -1, PathVariant::Kind::kAny},
+                        walks_worth_it(),
+                        makespan,
+                        polished_[static_cast<std::size_t>(r)] ? kPolishKicks : -1,
+                        polish_seed(r)});
     }
   }
 
@@ -645,11 +636,9 @@ class Refiner {
         moved.clear();
       }
       if (moved.empty()) return std::nullopt;
-      auto& donor = next.cells[static_cast<std::size_t>(from)];
-      std::erase_if(donor, [&](int c) { return stamp_[static_cast<std::size_t>(c)] == taken; });
-      auto& receiver = next.cells[static_cast<std::size_t>(to)];
-      receiver.insert(receiver.end(), moved.begin(), moved.end());
-      std::sort(receiver.begin(), receiver.end());
+      auto [donor, receiver] = cells_after(next, from, to, moved, taken);
+      next.cells[static_cast<std::size_t>(from)] = std::move(donor);
+      next.cells[static_cast<std::size_t>(to)] = std::move(receiver);
       for (int c : moved) next.owner[static_cast<std::size_t>(c)] = to;
     }
     for (int r : chain) {
@@ -795,16 +784,25 @@ class Refiner {
     }
   }
 
+  /// a's and b's cells, both ascending, once `moved` (stamped `taken`)
+  /// has gone from a to b.
+  std::pair<std::vector<int>, std::vector<int>> cells_after(const State& s, int a, int b,
+                                                            const std::vector<int>& moved, int taken) const {
+    std::vector<int> donor;
+    for (int c : s.cells[static_cast<std::size_t>(a)]) {
+      if (stamp_[static_cast<std::size_t>(c)] != taken) donor.push_back(c);
+    }
+    std::vector<int> receiver = s.cells[static_cast<std::size_t>(b)];
+    receiver.insert(receiver.end(), moved.begin(), moved.end());
+    std::sort(receiver.begin(), receiver.end());
+    return {std::move(donor), std::move(receiver)};
+  }
+
   Move build_move(const State& s, int a, int b, std::vector<int> moved, int taken) {
     Move move;
     move.donor = a;
     move.receiver = b;
-    for (int c : s.cells[static_cast<std::size_t>(a)]) {
-      if (stamp_[static_cast<std::size_t>(c)] != taken) move.donor_cells.push_back(c);
-    }
-    move.receiver_cells = s.cells[static_cast<std::size_t>(b)];
-    move.receiver_cells.insert(move.receiver_cells.end(), moved.begin(), moved.end());
-    std::sort(move.receiver_cells.begin(), move.receiver_cells.end());
+    std::tie(move.donor_cells, move.receiver_cells) = cells_after(s, a, b, moved, taken);
     move.moved = std::move(moved);
     move.donor_path = plan_path(a, move.donor_cells, s.variant[static_cast<std::size_t>(a)],
                                 s.paths[static_cast<std::size_t>(a)]);
