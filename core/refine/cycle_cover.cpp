@@ -227,15 +227,6 @@ class CycleCover {
     return succ_[at(c)] == not_this ? pred_[at(c)] : succ_[at(c)];
   }
 
-  /// Turns of the walk p -> c -> n, in DESIGN.md's units.
-  static int turn_at(int p, int c, int n) {
-    if (p == n) return 2;
-    const int in = c - p;
-    const int out = n - c;
-    if (in == out) return 0;
-    return in == -out ? 2 : 1;
-  }
-
   /// The four cells of a join: edge u-v of one cycle faces edge x-y of
   /// another (u next to x, v next to y). Side by side joins across
   /// vertical edges, which makes runs along rows.

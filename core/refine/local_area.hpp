@@ -22,6 +22,15 @@ struct LocalArea {
 
 LocalArea crop(const Grid& grid, const std::vector<int>& cells, int start, int pad_row, int pad_col);
 
+/// Turns of the step p -> c -> n between adjacent cells of one grid, by
+/// index, in DESIGN.md's units: 0 straight on, 1 a quarter turn, 2 back.
+inline int turn_at(int p, int c, int n) {
+  const int in = c - p;
+  const int out = n - c;
+  if (in == out) return 0;
+  return in == -out ? 2 : 1;
+}
+
 /// Covering walks (local indices, from area.start) built by merging cycles:
 /// the 2x2 blocks aligned to even local rows and columns and a greedy
 /// matching of the cells left into dominoes are each a cycle; two cycles

@@ -184,15 +184,7 @@ class WalkPolisher {
   int turns() const {
     const std::vector<int> w = walk();
     int count = 0;
-    for (std::size_t k = 2; k < w.size(); ++k) {
-      const int before = w[k - 1] - w[k - 2];
-      const int after = w[k] - w[k - 1];
-      if (after == -before) {
-        count += 2;
-      } else if (after != before) {
-        ++count;
-      }
-    }
+    for (std::size_t k = 2; k < w.size(); ++k) count += turn_at(w[k - 2], w[k - 1], w[k]);
     return count;
   }
 
