@@ -254,10 +254,14 @@ std::vector<int> istc_local(const LocalArea& area) {
   return out;
 }
 
+/// The path's cells that lie in the area, as local indices, in order.
 std::vector<int> to_local(const LocalArea& area, const CoveragePath& path) {
   std::vector<int> out;
   out.reserve(path.cells.size());
-  for (const Cell c : path.cells) out.push_back(area.grid.index(Cell{c.row - area.row0, c.col - area.col0}));
+  for (const Cell c : path.cells) {
+    const Cell local{c.row - area.row0, c.col - area.col0};
+    if (area.grid.contains(local) && area.grid.is_free(local)) out.push_back(area.grid.index(local));
+  }
   return out;
 }
 
@@ -394,13 +398,7 @@ CoveragePath repaired_area_path(const Grid& grid, const std::vector<int>& cells,
                                 const CoveragePath& before, const PolishEffort& effort) {
   if (static_cast<int>(cells.size()) > kMaxPolishCells) return {};
   const LocalArea area = crop(grid, cells, start, 0, 0);
-  std::vector<int> order;
-  order.reserve(before.cells.size());
-  for (const Cell c : before.cells) {
-    const Cell local{c.row - area.row0, c.col - area.col0};
-    if (area.grid.contains(local) && area.grid.is_free(local)) order.push_back(area.grid.index(local));
-  }
-  std::vector<int> walk = repair_walk(area, order, effort);
+  std::vector<int> walk = repair_walk(area, to_local(area, before), effort);
   if (walk.empty()) return {};
   cut_revisits(walk, area.grid.size());
   return to_global(area, walk);
