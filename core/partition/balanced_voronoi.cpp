@@ -24,8 +24,8 @@ class BalancedVoronoi {
     weight_.assign(static_cast<std::size_t>(robots_), 0.0);
     key_.assign(static_cast<std::size_t>(grid_.size()), 0.0);
     queue_.reserve(static_cast<std::size_t>(grid_.free_count()));
-    const Partition plain = assign();
-    const std::vector<int> sizes = plain.area_sizes(robots_);
+    plain_ = assign();
+    const std::vector<int> sizes = plain_.area_sizes(robots_);
     const int reachable = std::accumulate(sizes.begin(), sizes.end(), 0);
     double speeds = 0.0;
     for (const Robot& robot : problem.robots()) speeds += robot.speed;
@@ -34,8 +34,10 @@ class BalancedVoronoi {
 
   Partition run() {
     deadline_.check();
-    Partition best = assign();
-    double best_error = imbalance(best);
+    // All weights are still 0: the plain split is the first candidate.
+    Partition best = std::move(plain_);
+    std::vector<int> sizes = best.area_sizes(robots_);
+    double best_error = imbalance(sizes);
     Partition current = best;
     // Sizes jump when a weight lets a sub-area spill through a doorway into
     // a room, so a weight moves by a step of fixed size, up when too large
@@ -47,13 +49,13 @@ class BalancedVoronoi {
     int stale = 0;
     for (int round = 0; round < kRounds && best_error > 0.0 && step > kSmallestStep; ++round) {
       deadline_.check();
-      const std::vector<int> sizes = current.area_sizes(robots_);
       for (int r = 0; r < robots_; ++r) {
         const double excess = sizes[static_cast<std::size_t>(r)] - target_[static_cast<std::size_t>(r)];
         if (std::abs(excess) > 1.0) weight_[static_cast<std::size_t>(r)] += excess > 0.0 ? step : -step;
       }
       current = assign();
-      const double error = imbalance(current);
+      sizes = current.area_sizes(robots_);
+      const double error = imbalance(sizes);
       if (error < best_error) {
         best = current;
         best_error = error;
@@ -118,8 +120,7 @@ class BalancedVoronoi {
 
   /// The largest miss of a sub-area's target, too large or too small, in
   /// cells (one cell is rounding).
-  double imbalance(const Partition& p) const {
-    const std::vector<int> sizes = p.area_sizes(robots_);
+  double imbalance(const std::vector<int>& sizes) const {
     double worst = 0.0;
     for (int r = 0; r < robots_; ++r)
       worst = std::max(worst,
@@ -135,6 +136,7 @@ class BalancedVoronoi {
   std::vector<double> target_;
   std::vector<double> key_;
   std::vector<int> queue_;
+  Partition plain_;  ///< the split with every weight 0, until run() starts from it
 };
 
 }  // namespace
