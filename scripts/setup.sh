@@ -29,9 +29,12 @@ fi
 
 log() { printf 'setup: %s\n' "$*"; }
 
+# dpkg-query exits 1 when it has never heard of a package, which is the
+# normal case on a fresh machine: that must not end the function (set -e and
+# pipefail would, and an empty list would read as "all present").
 missing_packages() {
   local installed
-  installed=$(dpkg-query -W -f='${Package} ${db:Status-Status}\n' "${packages[@]}" 2>/dev/null |
+  installed=$({ dpkg-query -W -f='${Package} ${db:Status-Status}\n' "${packages[@]}" 2>/dev/null || true; } |
     awk '$2 == "installed" {print $1}')
   local p
   for p in "${packages[@]}"; do
@@ -51,8 +54,12 @@ as_root() {
 }
 
 install_packages() {
-  local missing
-  mapfile -t missing < <(missing_packages)
+  # Not `mapfile < <(...)`: a process substitution would hide a failure of
+  # missing_packages, and a failed check must stop the setup, not skip it.
+  local list missing
+  list=$(missing_packages)
+  mapfile -t missing <<<"$list"
+  [ -z "$list" ] && missing=()
   if [ "${#missing[@]}" -eq 0 ]; then
     log "Debian packages: all present"
     return
@@ -95,10 +102,17 @@ cache_value() {
 # here); later builds re-run CMake by themselves when a CMakeLists.txt changes.
 # Only the binary is built here; test.sh builds the rest.
 build_release() {
-  if [ "$(cache_value CMAKE_BUILD_TYPE)" != Release ] || [ "$(cache_value BUILD_TESTING)" != ON ]; then
+  # TargetDirectories.txt is written only when generation finished: a configure
+  # that failed (a library missing) leaves a cache but no build files.
+  if [ "$(cache_value CMAKE_BUILD_TYPE)" != Release ] || [ "$(cache_value BUILD_TESTING)" != ON ] ||
+    [ ! -f build/CMakeFiles/TargetDirectories.txt ]; then
     cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DBUILD_TESTING=ON -DCMAKE_CXX_COMPILER_LAUNCHER=ccache
   fi
-  if cmake --build build --target help | grep -qE '^\.\.\. gridsweep$'; then
+  # Not `cmake | grep -q`: grep stops at the first match, cmake then dies of
+  # SIGPIPE, and pipefail reads the pipe as "no such target".
+  local targets
+  targets=$(cmake --build build --target help)
+  if grep -qE '^\.\.\. gridsweep$' <<<"$targets"; then
     cmake --build build -j"$(nproc)" --target gridsweep
     log "built build/gridsweep"
   else

@@ -45,7 +45,8 @@ export TSAN_OPTIONS=${TSAN_OPTIONS:-halt_on_error=1:second_deadlock_stack=1:supp
 configure() {
   local dir=$1
   shift
-  [ -f "$dir/CMakeCache.txt" ] && return 0
+  # As in setup.sh: a cache without TargetDirectories.txt is a failed configure.
+  [ -f "$dir/CMakeFiles/TargetDirectories.txt" ] && return 0
   cmake -S . -B "$dir" -DCMAKE_CXX_COMPILER_LAUNCHER=ccache "$@"
 }
 
