@@ -6,6 +6,18 @@
 
 namespace gridsweep::detail {
 
+EuclideanDistances::EuclideanDistances(const Grid& grid)
+    : cols_(static_cast<std::size_t>(grid.cols())),
+      table_(static_cast<std::size_t>(grid.rows()) * static_cast<std::size_t>(grid.cols())) {
+  // hypot ignores signs, so |drow|, |dcol| give the very value the reward
+  // computed from the signed offsets before.
+  for (int drow = 0; drow < grid.rows(); ++drow) {
+    for (int dcol = 0; dcol < grid.cols(); ++dcol)
+      table_[static_cast<std::size_t>(drow) * cols_ + static_cast<std::size_t>(dcol)] =
+          std::hypot(drow, dcol);
+  }
+}
+
 double straightness(Cell candidate, Cell current, Cell previous, bool has_previous) {
   if (!has_previous) return 1.0;
   const double ax = candidate.col - current.col;
@@ -20,14 +32,12 @@ double straightness(Cell candidate, Cell current, Cell previous, bool has_previo
 
 std::size_t best_reward(const RewardInput& in, const std::vector<int>& candidates) {
   const Grid& grid = *in.grid;
+  const EuclideanDistances& euclid = *in.distances;
   std::vector<double> distance(candidates.size(), 0.0);
   double largest = 0.0;
   for (std::size_t m = 0; m < candidates.size(); ++m) {
     const Cell c = grid.cell(candidates[m]);
-    for (int other : *in.others) {
-      const Cell o = grid.cell(other);
-      distance[m] += std::hypot(c.row - o.row, c.col - o.col);
-    }
+    for (int other : *in.others) distance[m] += euclid(c, grid.cell(other));
     largest = std::max(largest, distance[m]);
   }
   const Cell current = grid.cell(in.current);

@@ -1,10 +1,29 @@
 #pragma once
 
+#include <cstdlib>
 #include <vector>
 
 #include "core/grid.hpp"
 
 namespace gridsweep::detail {
+
+/// std::hypot(drow, dcol) for every offset between two cells of a grid,
+/// computed once: the reward sums the distance to every other robot at
+/// every exploration step (on 512x512 with 64 robots hypot alone was 6 %
+/// of a whole plan), and a look-up of the same value keeps the partitions
+/// exactly as they were. Costs one double per cell of the grid.
+class EuclideanDistances {
+ public:
+  explicit EuclideanDistances(const Grid& grid);
+  double operator()(Cell a, Cell b) const {
+    return table_[static_cast<std::size_t>(std::abs(a.row - b.row)) * cols_ +
+                  static_cast<std::size_t>(std::abs(a.col - b.col))];
+  }
+
+ private:
+  std::size_t cols_;
+  std::vector<double> table_;
+};
 
 /// The free-state reward of DESIGN.md decision 2 for one robot: RF = k1 *
 /// RFD + k2 * RFA over its candidate cells. Returns the index into
@@ -12,9 +31,10 @@ namespace gridsweep::detail {
 /// control the tie order by the order they list candidates in.
 struct RewardInput {
   const Grid* grid = nullptr;
-  int current = 0;                           ///< the robot's exploration cell
-  int previous = -1;                         ///< the cell before it, -1 on the first step
-  const std::vector<int>* others = nullptr;  ///< other robots' exploration cells
+  const EuclideanDistances* distances = nullptr;  ///< for grid
+  int current = 0;                                ///< the robot's exploration cell
+  int previous = -1;                              ///< the cell before it, -1 on the first step
+  const std::vector<int>* others = nullptr;       ///< other robots' exploration cells
   double k1 = 0.5;
   double k2 = 0.5;
 };

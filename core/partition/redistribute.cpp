@@ -128,6 +128,7 @@ class Redistribution {
       : problem_(problem),
         grid_(problem.grid()),
         neighbourhoods_(grid_),
+        distances_(grid_),
         owner_(partition.owner),
         deadline_(deadline) {
     const int n = problem.robot_count();
@@ -325,8 +326,8 @@ class Redistribution {
       for (int r = 0; r < robots(); ++r) {
         if (r != receiver) others.push_back(explore_[static_cast<std::size_t>(r)]);
       }
-      const detail::RewardInput in{&grid_,  current, previous_[static_cast<std::size_t>(receiver)],
-                                   &others, 0.5,     0.5};
+      const detail::RewardInput in{
+          &grid_, &distances_, current, previous_[static_cast<std::size_t>(receiver)], &others, 0.5, 0.5};
       transfer(receiver, current, candidates[detail::best_reward(in, candidates)]);
       return true;
     }
@@ -509,6 +510,7 @@ class Redistribution {
   const Problem& problem_;
   const Grid& grid_;
   Neighbourhoods neighbourhoods_;
+  detail::EuclideanDistances distances_;
   std::vector<int>& owner_;
   const Deadline& deadline_;
   std::vector<int> sizes_;

@@ -125,7 +125,8 @@ class Rpep {
         owner_(static_cast<std::size_t>(grid_.size()), kNoOwner),
         unclaimed_(static_cast<std::size_t>(grid_.size()), 0),
         mark_(static_cast<std::size_t>(grid_.size()), 0),
-        field_(grid_) {
+        field_(grid_),
+        distances_(grid_) {
     for (int i = 0; i < grid_.size(); ++i) {
       if (!grid_.is_free(i)) continue;
       unclaimed_[static_cast<std::size_t>(i)] = 1;
@@ -201,7 +202,8 @@ class Rpep {
     for (std::size_t j = 0; j < robots_.size(); ++j) {
       if (static_cast<int>(j) != r) others_.push_back(robots_[j].current);
     }
-    const detail::RewardInput in{&grid_, e.current, e.previous, &others_, params_.k1, params_.k2};
+    const detail::RewardInput in{&grid_,   &distances_, e.current, e.previous,
+                                 &others_, params_.k1,  params_.k2};
     move_to(r, e.current, candidates[detail::best_reward(in, candidates)]);
     return true;
   }
@@ -375,6 +377,7 @@ class Rpep {
   int stamp_ = 0;
   static constexpr int kUnreached = DistanceField::kUnreached;
   DistanceField field_;  ///< from g_FG
+  detail::EuclideanDistances distances_;
 };
 
 }  // namespace
