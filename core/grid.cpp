@@ -24,6 +24,22 @@ Grid::Grid(int rows, int cols, std::vector<bool> blocked)
                                 std::to_string(blocked_.size()));
   }
   free_count_ = static_cast<int>(std::count(blocked_.begin(), blocked_.end(), false));
+  // Bytes first: reading vector<bool> bits four times a cell costs more
+  // than the masks themselves.
+  const std::vector<unsigned char> is_blocked(blocked_.begin(), blocked_.end());
+  free_mask_.assign(blocked_.size(), 0);
+  const auto width = static_cast<std::size_t>(cols_);
+  std::size_t i = 0;
+  for (int row = 0; row < rows_; ++row) {
+    for (int col = 0; col < cols_; ++col, ++i) {
+      // Bits in kSteps order: up, right, down, left.
+      const unsigned mask = (row > 0 && is_blocked[i - width] == 0 ? 1U : 0U) |
+                            (col + 1 < cols_ && is_blocked[i + 1] == 0 ? 2U : 0U) |
+                            (row + 1 < rows_ && is_blocked[i + width] == 0 ? 4U : 0U) |
+                            (col > 0 && is_blocked[i - 1] == 0 ? 8U : 0U);
+      free_mask_[i] = static_cast<std::uint8_t>(mask);
+    }
+  }
 }
 
 Grid Grid::from_ascii(const std::vector<std::string>& lines) {

@@ -43,19 +43,15 @@ class Grid {
   Cell cell(int i) const { return {i / cols_, i % cols_}; }
 
   /// Free 4-neighbours of cell index i, in kSteps order; returns how many.
-  /// Inline: it is the innermost step of every search.
+  /// Inline and read off a mask made once: it is the innermost step of
+  /// every search, and a division and four bit reads per call showed.
   int free_neighbours(int i, std::array<int, 4>& out) const {
-    const int row = i / cols_;
-    const int col = i - row * cols_;
+    const unsigned mask = free_mask_[static_cast<std::size_t>(i)];
     std::size_t n = 0;
-    const int up = i - cols_;
-    const int right = i + 1;
-    const int down = i + cols_;
-    const int left = i - 1;
-    if (row > 0 && is_free(up)) out[n++] = up;
-    if (col + 1 < cols_ && is_free(right)) out[n++] = right;
-    if (row + 1 < rows_ && is_free(down)) out[n++] = down;
-    if (col > 0 && is_free(left)) out[n++] = left;
+    if ((mask & 1U) != 0) out[n++] = i - cols_;
+    if ((mask & 2U) != 0) out[n++] = i + 1;
+    if ((mask & 4U) != 0) out[n++] = i + cols_;
+    if ((mask & 8U) != 0) out[n++] = i - 1;
     return static_cast<int>(n);
   }
 
@@ -66,6 +62,8 @@ class Grid {
   int rows_;
   int cols_;
   std::vector<bool> blocked_;
+  /// Per cell, bit k set when the neighbour kSteps[k] is on the grid and free.
+  std::vector<std::uint8_t> free_mask_;
   int free_count_ = 0;
 };
 
