@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/coverage/istc.hpp"
+#include "core/partition/balanced_voronoi.hpp"
 #include "core/partition/darp.hpp"
 #include "core/partition/redistribute.hpp"
 #include "core/partition/rpep.hpp"
@@ -112,6 +113,13 @@ void bm_voronoi_bfs(benchmark::State& state) {
   label(state, problem);
 }
 
+// The refinement's compact start: up to 200 rounds of the weighted split.
+void bm_balanced_voronoi(benchmark::State& state) {
+  const Problem& problem = cached_problem(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
+  for (auto _ : state) benchmark::DoNotOptimize(gridsweep::partition_balanced_voronoi(problem, {}));
+  label(state, problem);
+}
+
 void bm_rpep(benchmark::State& state) {
   const Problem& problem = cached_problem(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
   for (auto _ : state) benchmark::DoNotOptimize(gridsweep::partition_rpep(problem, {}, {}));
@@ -171,6 +179,7 @@ void scaling(benchmark::internal::Benchmark* bench) {
 }
 
 BENCHMARK(bm_voronoi_bfs)->Apply(scaling);
+BENCHMARK(bm_balanced_voronoi)->Apply(scaling);
 BENCHMARK(bm_rpep)->Apply(scaling);
 BENCHMARK(bm_redistribute)->Apply(scaling);
 BENCHMARK(bm_istc)->Apply(scaling);

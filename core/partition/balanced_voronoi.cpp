@@ -24,9 +24,8 @@ class BalancedVoronoi {
     weight_.assign(static_cast<std::size_t>(robots_), 0.0);
     key_.assign(static_cast<std::size_t>(grid_.size()), 0.0);
     queue_.reserve(static_cast<std::size_t>(grid_.free_count()));
-    plain_ = assign();
-    const std::vector<int> sizes = plain_.area_sizes(robots_);
-    const int reachable = std::accumulate(sizes.begin(), sizes.end(), 0);
+    assign();
+    const int reachable = std::accumulate(sizes_.begin(), sizes_.end(), 0);
     double speeds = 0.0;
     for (const Robot& robot : problem.robots()) speeds += robot.speed;
     for (const Robot& robot : problem.robots()) target_.push_back(reachable * robot.speed / speeds);
@@ -35,10 +34,8 @@ class BalancedVoronoi {
   Partition run() {
     deadline_.check();
     // All weights are still 0: the plain split is the first candidate.
-    Partition best = std::move(plain_);
-    std::vector<int> sizes = best.area_sizes(robots_);
-    double best_error = imbalance(sizes);
-    Partition current = best;
+    Partition best{owner_};
+    double best_error = imbalance(sizes_);
     // Sizes jump when a weight lets a sub-area spill through a doorway into
     // a room, so a weight moves by a step of fixed size, up when too large
     // and down when too small; the step halves when a few rounds bring no
@@ -50,14 +47,13 @@ class BalancedVoronoi {
     for (int round = 0; round < kRounds && best_error > 0.0 && step > kSmallestStep; ++round) {
       deadline_.check();
       for (int r = 0; r < robots_; ++r) {
-        const double excess = sizes[static_cast<std::size_t>(r)] - target_[static_cast<std::size_t>(r)];
+        const double excess = sizes_[static_cast<std::size_t>(r)] - target_[static_cast<std::size_t>(r)];
         if (std::abs(excess) > 1.0) weight_[static_cast<std::size_t>(r)] += excess > 0.0 ? step : -step;
       }
-      current = assign();
-      sizes = current.area_sizes(robots_);
-      const double error = imbalance(sizes);
+      assign();
+      const double error = imbalance(sizes_);
       if (error < best_error) {
-        best = current;
+        best.owner = owner_;
         best_error = error;
         stale = 0;
       } else if (++stale >= kStaleRounds) {
@@ -74,16 +70,21 @@ class BalancedVoronoi {
   /// a cell goes to the robot with the least of it, and joins the sub-area
   /// of the cell that reached it, which keeps every sub-area one tree
   /// rooted at its start. Starts are their robots' from the outset. One
-  /// pass over the map, whatever the number of robots.
-  Partition assign() {
-    Partition p;
-    p.owner.assign(static_cast<std::size_t>(grid_.size()), kNoOwner);
+  /// pass over the map, whatever the number of robots, into owner_ and
+  /// sizes_, which every round reuses (200 rounds of a fresh partition and
+  /// a count over it cost a fifth of the time on 512x512).
+  void assign() {
+    owner_.assign(static_cast<std::size_t>(grid_.size()), kNoOwner);
+    sizes_.assign(static_cast<std::size_t>(robots_), 0);
     std::vector<int> sources(static_cast<std::size_t>(robots_));
     std::iota(sources.begin(), sources.end(), 0);
     std::stable_sort(sources.begin(), sources.end(), [&](int a, int b) {
       return weight_[static_cast<std::size_t>(a)] < weight_[static_cast<std::size_t>(b)];
     });
-    for (int r = 0; r < robots_; ++r) p.owner[static_cast<std::size_t>(problem_.start_index(r))] = r;
+    for (int r = 0; r < robots_; ++r) {
+      owner_[static_cast<std::size_t>(problem_.start_index(r))] = r;
+      ++sizes_[static_cast<std::size_t>(r)];
+    }
     queue_.clear();
     std::size_t head = 0;
     std::size_t next_source = 0;
@@ -105,17 +106,17 @@ class BalancedVoronoi {
         cell = queue_[head++];
         key = key_[static_cast<std::size_t>(cell)];
       }
-      const int owner = p.owner[static_cast<std::size_t>(cell)];
+      const int owner = owner_[static_cast<std::size_t>(cell)];
       const int n = grid_.free_neighbours(cell, next);
       for (int k = 0; k < n; ++k) {
         const auto j = static_cast<std::size_t>(next[static_cast<std::size_t>(k)]);
-        if (p.owner[j] != kNoOwner) continue;
-        p.owner[j] = owner;
+        if (owner_[j] != kNoOwner) continue;
+        owner_[j] = owner;
+        ++sizes_[static_cast<std::size_t>(owner)];
         key_[j] = key + 1.0;
         queue_.push_back(static_cast<int>(j));
       }
     }
-    return p;
   }
 
   /// The largest miss of a sub-area's target, too large or too small, in
@@ -136,7 +137,8 @@ class BalancedVoronoi {
   std::vector<double> target_;
   std::vector<double> key_;
   std::vector<int> queue_;
-  Partition plain_;  ///< the split with every weight 0, until run() starts from it
+  std::vector<int> owner_;  ///< the latest split
+  std::vector<int> sizes_;  ///< its sub-areas' cells
 };
 
 }  // namespace
