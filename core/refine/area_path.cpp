@@ -1,6 +1,7 @@
 #include "core/refine/area_path.hpp"
 
 #include <algorithm>
+#include <array>
 #include <deque>
 #include <limits>
 
@@ -332,66 +333,95 @@ std::vector<NamedPath> candidate_paths(const Grid& grid, const std::vector<int>&
   return out;
 }
 
-CoveragePath plan_area_path(const Grid& grid, const std::vector<int>& cells, int start, double turn_cost,
-                            double speed, const PathEffort& effort, PathVariant* chosen) {
-  CoveragePath best;
-  PathCost best_cost;
-  PathVariant best_variant;
-  auto offer = [&](const LocalArea& area, std::vector<int> local, PathVariant variant) {
-    cut_revisits(local, area.grid.size());
-    CoveragePath path = to_global(area, local);
-    const PathCost cost = cost_of(path, turn_cost, speed);
-    if (best.cells.empty() || better_within(cost, best_cost, effort.turns_within)) {
-      best = std::move(path);
-      best_cost = cost;
-      best_variant = variant;
-    }
-  };
+namespace {
+
+/// Every candidate of plan_area_path at `effort`, in the order it weighs
+/// them: visit(area, local walk, variant, which of the variant's walks).
+template <typename Visit>
+void for_each_candidate(const Grid& grid, const std::vector<int>& cells, int start, const PathEffort& effort,
+                        Visit visit) {
   int min_row = grid.rows();
   int min_col = grid.cols();
   for (int i : cells) {
     min_row = std::min(min_row, grid.cell(i).row);
     min_col = std::min(min_col, grid.cell(i).col);
   }
+  using Kind = PathVariant::Kind;
+  const Kind kind = effort.variant.kind;
+  const bool any = kind == Kind::kAny;
+  auto visit_all = [&](const LocalArea& area, std::array<std::vector<int>, 2> walks,
+                       const PathVariant& variant) {
+    for (std::size_t way = 0; way < walks.size(); ++way)
+      visit(area, std::move(walks[way]), variant, static_cast<int>(way));
+  };
   for (int parity = 0; parity < 4; ++parity) {
     if (effort.variant.parity >= 0 && parity != effort.variant.parity) continue;
     // Blocks start on global rows of parity / 2 and columns of parity % 2.
     const int pad_row = ((min_row - parity / 2) % 2 + 2) % 2;
     const int pad_col = ((min_col - parity % 2) % 2 + 2) % 2;
     const LocalArea area = crop(grid, cells, start, pad_row, pad_col);
-    using Kind = PathVariant::Kind;
-    const Kind kind = effort.variant.kind;
-    const bool any = kind == Kind::kAny;
     for (int rows_first = 1; rows_first >= 0; --rows_first) {
       if (effort.variant.rows_first >= 0 && rows_first != effort.variant.rows_first) continue;
-      if (any || kind == Kind::kCycles) {
-        for (std::vector<int>& walk : cycle_cover_walks(area, rows_first == 1, false)) {
-          offer(area, std::move(walk), PathVariant{parity, rows_first, Kind::kCycles});
-        }
-      }
-      if ((any && effort.walks) || kind == Kind::kMatchedCycles) {
-        for (std::vector<int>& walk : cycle_cover_walks(area, rows_first == 1, true)) {
-          offer(area, std::move(walk), PathVariant{parity, rows_first, Kind::kMatchedCycles});
-        }
-      }
+      if (any || kind == Kind::kCycles)
+        visit_all(area, cycle_cover_walks(area, rows_first == 1, false), {parity, rows_first, Kind::kCycles});
+      if ((any && effort.walks) || kind == Kind::kMatchedCycles)
+        visit_all(area, cycle_cover_walks(area, rows_first == 1, true),
+                  {parity, rows_first, Kind::kMatchedCycles});
     }
     const bool first_parity = parity == std::max(effort.variant.parity, 0);
-    if (first_parity && ((any && effort.walks) || kind == Kind::kRotationWalk)) {
-      offer(area, RotationWalk(area, 0.5, 2).run(), PathVariant{parity, -1, Kind::kRotationWalk});
-    }
+    if (first_parity && ((any && effort.walks) || kind == Kind::kRotationWalk))
+      visit(area, RotationWalk(area, 0.5, 2).run(), PathVariant{parity, -1, Kind::kRotationWalk}, 0);
   }
+}
+
+}  // namespace
+
+CoveragePath plan_area_path(const Grid& grid, const std::vector<int>& cells, int start, double turn_cost,
+                            double speed, const PathEffort& effort, PathVariant* chosen,
+                            std::vector<PathChoice>* weighed) {
+  CoveragePath best;
+  PathCost best_cost;
+  PathVariant best_variant;
+  auto offer = [&](const LocalArea& area, std::vector<int> local, const PathVariant& variant, int way) {
+    cut_revisits(local, area.grid.size());
+    CoveragePath path = to_global(area, local);
+    const PathCost cost = cost_of(path, turn_cost, speed);
+    if (weighed != nullptr) weighed->push_back({cost, variant, way});
+    if (best.cells.empty() || better_within(cost, best_cost, effort.turns_within)) {
+      best = std::move(path);
+      best_cost = cost;
+      best_variant = variant;
+    }
+  };
+  if (weighed != nullptr) weighed->clear();
+  for_each_candidate(grid, cells, start, effort, offer);
   constexpr double kEps = 1e-9;
   const bool fits = effort.turns_within > 0.0 && best_cost.time <= effort.turns_within + kEps;
   if (effort.polish_kicks >= 0 && !best.cells.empty() && !fits) {
     const LocalArea area = crop(grid, cells, start, 0, 0);
     const int target = effort.turns_within > 0.0 ? static_cast<int>(effort.turns_within * speed + kEps) : 0;
+    weighed = nullptr;  // a polished walk cannot be rebuilt from its variant
     offer(area,
           polish_walk(area, to_local(area, best),
                       PolishEffort{effort.polish_kicks, effort.polish_seed, target}),
-          best_variant);
+          best_variant, 0);
   }
   if (chosen != nullptr) *chosen = best_variant;
   return best;
+}
+
+CoveragePath rebuilt_area_path(const Grid& grid, const std::vector<int>& cells, int start,
+                               const PathChoice& choice) {
+  CoveragePath out;
+  PathEffort only;
+  only.variant = choice.variant;
+  for_each_candidate(grid, cells, start, only,
+                     [&](const LocalArea& area, std::vector<int> local, const PathVariant&, int way) {
+                       if (way != choice.way) return;
+                       cut_revisits(local, area.grid.size());
+                       out = to_global(area, local);
+                     });
+  return out;
 }
 
 CoveragePath repaired_area_path(const Grid& grid, const std::vector<int>& cells, int start,

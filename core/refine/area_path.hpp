@@ -53,6 +53,14 @@ struct PathEffort {
   std::uint64_t polish_seed = 1;
 };
 
+/// One candidate plan_area_path weighed: its cost, and enough to make it
+/// again (rebuilt_area_path) without weighing the others.
+struct PathChoice {
+  PathCost cost;
+  PathVariant variant;  ///< a single variant: parity, rows_first and kind all set
+  int way = 0;          ///< which of the variant's walks (cycle merging gives two)
+};
+
 /// better(), except that below `turns_within` (when above 0) turns come first.
 bool better_within(const PathCost& a, const PathCost& b, double turns_within);
 
@@ -61,9 +69,17 @@ bool better_within(const PathCost& a, const PathCost& b, double turns_within);
 /// each allowed variant and a rotation walk over single cells, with its
 /// redundant revisits cut. Works on the sub-area's bounding box only, so
 /// its cost does not grow with the map. `chosen` receives the variant
-/// that won.
+/// that won; `weighed` (when given) every candidate before the polish, in
+/// the order they were weighed, so that a caller can pick among them
+/// again by another rule.
 CoveragePath plan_area_path(const Grid& grid, const std::vector<int>& cells, int start, double turn_cost,
-                            double speed, const PathEffort& effort = {}, PathVariant* chosen = nullptr);
+                            double speed, const PathEffort& effort = {}, PathVariant* chosen = nullptr,
+                            std::vector<PathChoice>* weighed = nullptr);
+
+/// The path of `choice`, weighed by plan_area_path for these very cells and
+/// start: only that candidate is planned.
+CoveragePath rebuilt_area_path(const Grid& grid, const std::vector<int>& cells, int start,
+                               const PathChoice& choice);
 
 /// The sub-area's path rebuilt by repair_walk from `before`, its path
 /// before cells moved in or out; empty when the sub-area is too large for

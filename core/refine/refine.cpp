@@ -18,6 +18,7 @@ namespace {
 
 using refine_detail::better_within;
 using refine_detail::cost_of;
+using refine_detail::PathChoice;
 using refine_detail::PathCost;
 using refine_detail::PathEffort;
 using refine_detail::PathVariant;
@@ -178,7 +179,7 @@ class Refiner {
     search(best_start->state, best_start->parity, std::max(stats_.iterations, searches - cell_round));
     if (blocks) search(best_start->state, -1, searches);
     State& best = best_start->state;
-    improve_paths(best, PathEffort{{-1, -1, PathVariant::Kind::kAny}, walks_worth_it()});
+    improve_paths(best, PathEffort{{-1, -1, PathVariant::Kind::kAny}, walks_worth_it()}, true);
     polish_latest(best);
     rebalance_polished(best);
     turn_less(best);
@@ -256,28 +257,57 @@ class Refiner {
                           PathEffort{variant, false});
   }
 
-  /// Each sub-area as it is, with the best path found at this effort.
-  void improve_paths(State& s, const PathEffort& effort) {
+  /// Each sub-area as it is, with the best path found at this effort;
+  /// `remember` keeps every candidate's cost for turn_less.
+  void improve_paths(State& s, const PathEffort& effort, bool remember = false) {
+    if (remember) {
+      weighed_.assign(static_cast<std::size_t>(robots()), {});
+      weighed_cells_.assign(static_cast<std::size_t>(robots()), {});
+    }
     for (int r = 0; r < robots(); ++r) {
       if (out_of_budget()) return;
-      replan(s, r, effort);
+      const auto i = static_cast<std::size_t>(r);
+      replan(s, r, effort, remember ? &weighed_[i] : nullptr);
+      if (remember) weighed_cells_[i] = s.cells[i];
     }
   }
 
   /// Robot r's sub-area planned again at `effort`; the path replaces r's
   /// when better_within(..., effort.turns_within) says so (plain better()
   /// when turns_within is 0). One iteration.
-  void replan(State& s, int r, const PathEffort& effort) {
+  void replan(State& s, int r, const PathEffort& effort, std::vector<PathChoice>* weighed = nullptr) {
     ++stats_.iterations;
     const auto i = static_cast<std::size_t>(r);
     CoveragePath path = plan_area_path(grid_, s.cells[i], problem_.start_index(r), options_.turn_cost,
-                                       speed(r), effort, &s.variant[i]);
+                                       speed(r), effort, &s.variant[i], weighed);
     const PathCost cost = cost_of(path, options_.turn_cost, speed(r));
     if (better_within(cost, s.cost[i], effort.turns_within)) {
       s.paths[i] = std::move(path);
       s.cost[i] = cost;
       ++stats_.accepted;
     }
+  }
+
+  /// replan() at the same effort as the finishing re-plan but another
+  /// turns_within, answered from the candidates that re-plan weighed when
+  /// r's cells are still the ones it planned: the same choice, with one
+  /// candidate planned instead of all of them (on 512x512 with 64 robots
+  /// the fewest-turns pass cost half a second). False when it cannot.
+  bool replan_from_weighed(State& s, int r, double turns_within) {
+    const auto i = static_cast<std::size_t>(r);
+    if (i >= weighed_.size() || weighed_[i].empty() || weighed_cells_[i] != s.cells[i]) return false;
+    ++stats_.iterations;
+    const PathChoice* best = nullptr;
+    for (const PathChoice& choice : weighed_[i]) {
+      if (best == nullptr || better_within(choice.cost, best->cost, turns_within)) best = &choice;
+    }
+    s.variant[i] = best->variant;
+    if (better_within(best->cost, s.cost[i], turns_within)) {
+      s.paths[i] = refine_detail::rebuilt_area_path(grid_, s.cells[i], problem_.start_index(r), *best);
+      s.cost[i] = cost_of(s.paths[i], options_.turn_cost, speed(r));
+      ++stats_.accepted;
+    }
+    return true;
   }
 
   /// Whether the finishing re-plans try matched cycles and the rotation
@@ -333,13 +363,15 @@ class Refiner {
     const double makespan = s.objective();
     for (int r = 0; r < robots(); ++r) {
       if (out_of_budget()) return;
+      const bool polished = polished_[static_cast<std::size_t>(r)] != 0;
+      if (!polished && replan_from_weighed(s, r, makespan)) continue;
       // A robot whose path only polishing made short enough may find a
       // walk polished no further than needed, which turns less.
       replan(s, r,
              PathEffort{{-1, -1, PathVariant::Kind::kAny},
                         walks_worth_it(),
                         makespan,
-                        polished_[static_cast<std::size_t>(r)] ? kPolishKicks : -1,
+                        polished ? kPolishKicks : -1,
                         polish_seed(r)});
     }
   }
@@ -841,6 +873,10 @@ class Refiner {
   int chain_failed_robot_ = -1;
   int move_polish_kicks_ = -1;  ///< polish kicks for paths re-planned by moves, -1 for none
   std::vector<char> polished_;  ///< per robot, whether polish_latest polished its path
+  /// Per robot, the candidates the finishing re-plan weighed, and the cells
+  /// they were planned for.
+  std::vector<std::vector<PathChoice>> weighed_;
+  std::vector<std::vector<int>> weighed_cells_;
   RefineStats stats_;
 };
 
