@@ -1,5 +1,6 @@
 // One row a waypoint: robot,seq,x,y (RFC 4180 quoting, LF line ends).
 #include <nlohmann/json.hpp>
+#include <string_view>
 
 #include "api/export/formats.hpp"
 #include "api/rounding.hpp"
@@ -8,10 +9,16 @@ namespace gridsweep::api {
 
 namespace {
 
-// A field with a comma, quote or line break is quoted, quotes doubled.
+// A field with a comma, quote or line break is quoted, quotes doubled. A
+// field a spreadsheet would run as a formula (it starts with = + - @, a tab
+// or a carriage return: robot ids are free text from the client) gets a
+// leading apostrophe and quotes, as OWASP advises against CSV injection;
+// spreadsheets show the apostrophe-led text as it was.
 std::string csv_field(const std::string& text) {
-  if (text.find_first_of(",\"\r\n") == std::string::npos) return text;
-  std::string quoted = "\"";
+  const bool formula =
+      !text.empty() && std::string_view("=+-@\t\r").find(text.front()) != std::string_view::npos;
+  if (!formula && text.find_first_of(",\"\r\n") == std::string::npos) return text;
+  std::string quoted = formula ? "\"'" : "\"";
   for (char ch : text) {
     if (ch == '"') quoted += '"';
     quoted += ch;

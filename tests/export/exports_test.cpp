@@ -310,6 +310,32 @@ TEST(Csv, ParsesBackToTheWaypoints) {
   }
 }
 
+TEST(Csv, IdsASpreadsheetWouldRunAsFormulasAreWrittenAsText) {
+  json response = responses().front();
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {"=HYPERLINK(\"http://x\")", "'=HYPERLINK(\"http://x\")"},
+      {"+1", "'+1"},
+      {"-r2", "'-r2"},
+      {"@sum", "'@sum"},
+      {"\tr3", "'\tr3"},
+      {"r4=ok", "r4=ok"}};
+  for (const auto& [id, written] : cases) {
+    response["robots"][0]["id"] = id;
+    auto rendered = render_export(response, {ExportFormat::kCsv, std::nullopt});
+    ASSERT_TRUE(std::holds_alternative<Export>(rendered));
+    std::istringstream lines(std::get<Export>(rendered).body);
+    std::string line;
+    std::getline(lines, line);
+    std::getline(lines, line);
+    const auto fields = csv_fields(line);
+    ASSERT_EQ(fields.size(), 4u) << line;
+    EXPECT_EQ(fields[0], written) << line;
+    if (written != id) {
+      EXPECT_EQ(line.rfind("\"'", 0), 0u) << "quoted, so the apostrophe is part of the field: " << line;
+    }
+  }
+}
+
 // ---- a cells map: the unit frame ----------------------------------------
 
 TEST(UnitFrame, PlacesCellsOfACellsMapAtTheirCentresInOneMetreCells) {
