@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -32,8 +33,9 @@ using Clock = std::chrono::steady_clock;
 
 constexpr const char* kUsage =
     "usage: gridsweep_bench [--runs N] [--partitioners rpep,darp,voronoi] [--refine off|on|both]\n"
-    "                       [--timeout-ms N] [--turn-cost X] [--json FILE] [--csv FILE] PATH...\n"
-    "PATH is a request file or a directory of them (*.json, in name order).\n";
+    "                       [--timeout-ms N] [--turn-cost X] [--seeds N] [--json FILE] [--csv FILE] PATH...\n"
+    "PATH is a request file or a directory of them (*.json, in name order).\n"
+    "--seeds N plans every request with options.seed 1..N (rows named map@seedK) instead of its own.\n";
 
 struct SuiteOptions {
   int runs = 5;
@@ -42,6 +44,7 @@ struct SuiteOptions {
   std::vector<bool> refine{false, true};
   int timeout_ms = 120'000;
   std::optional<double> turn_cost;  ///< overrides each request's options.turn_cost
+  int seeds = 0;                    ///< when above 0, seeds 1..seeds instead of each request's own
   std::string json_path;
   std::string csv_path;
   std::vector<std::filesystem::path> inputs;
@@ -126,6 +129,8 @@ SuiteOptions parse_arguments(int argc, char** argv) {
       const double cost = std::stod(text, &used);
       if (used != text.size() || cost < 0.0) throw std::invalid_argument("--turn-cost needs a number >= 0");
       options.turn_cost = cost;
+    } else if (arg == "--seeds") {
+      options.seeds = parse_positive(arg, value());
     } else if (arg == "--json") {
       options.json_path = value();
     } else if (arg == "--csv") {
@@ -238,7 +243,7 @@ double floor_ms(const gridsweep::Problem& problem) {
 }
 
 Row measure(const std::string& map, const gridsweep::api::PlanRequest& request, PartitionerKind partitioner,
-            bool refine, const SuiteOptions& suite, double floor) {
+            bool refine, std::optional<std::uint64_t> seed, const SuiteOptions& suite, double floor) {
   Row row;
   row.map = map;
   row.partitioner = std::string(gridsweep::to_string(partitioner));
@@ -253,6 +258,7 @@ Row measure(const std::string& map, const gridsweep::api::PlanRequest& request, 
   options.partitioner = partitioner;
   options.refine = refine;
   if (suite.turn_cost) options.turn_cost = *suite.turn_cost;
+  if (seed) options.seed = *seed;
   std::vector<double> times;
   std::vector<double> cpu_times;
   try {
@@ -374,6 +380,24 @@ void print_ratio(const char* what, const std::vector<double>& values) {
               geometric_mean(values), values.size(), *low, *high);
 }
 
+// Plans are deterministic per seed, so a mean over seeds is what says how a
+// change does on a map rather than on one lucky or unlucky seed.
+void print_quality_summary(const std::vector<Row>& rows) {
+  std::printf("\nllp/LB, geometric mean over every map (and seed) planned:\n");
+  for (const std::string partitioner : {"rpep", "darp", "voronoi"}) {
+    for (bool refine : {false, true}) {
+      std::vector<double> ratios;
+      for (const Row& row : rows) {
+        if (row.partitioner == partitioner && row.refine == refine && row.ok() && row.llp_ratio > 0.0)
+          ratios.push_back(row.llp_ratio);
+      }
+      if (ratios.empty()) continue;
+      const std::string label = partitioner + std::string(", refine ") + (refine ? "on" : "off");
+      print_ratio(label.c_str(), ratios);
+    }
+  }
+}
+
 void print_ratios(const std::vector<Row>& rows) {
   const std::vector<std::string> names = map_names(rows);
   for (bool refine : {false, true}) {
@@ -467,11 +491,17 @@ int run_suite(const SuiteOptions& suite) {
   for (const auto& file : request_files(suite.inputs)) {
     const gridsweep::api::PlanRequest request = load_request(file);
     const double floor = floor_ms(request.problem);
-    for (PartitionerKind partitioner : suite.partitioners) {
-      for (bool refine : suite.refine) {
-        rows.push_back(measure(file.stem().string(), request, partitioner, refine, suite, floor));
-        std::fprintf(stderr, "%s %s refine=%s: %s\n", rows.back().map.c_str(),
-                     rows.back().partitioner.c_str(), refine ? "on" : "off", rows.back().status.c_str());
+    std::vector<std::optional<std::uint64_t>> seeds{std::nullopt};
+    if (suite.seeds > 0) seeds.clear();
+    for (int k = 1; k <= suite.seeds; ++k) seeds.emplace_back(static_cast<std::uint64_t>(k));
+    for (const auto& seed : seeds) {
+      const std::string map = file.stem().string() + (seed ? "@seed" + std::to_string(*seed) : "");
+      for (PartitionerKind partitioner : suite.partitioners) {
+        for (bool refine : suite.refine) {
+          rows.push_back(measure(map, request, partitioner, refine, seed, suite, floor));
+          std::fprintf(stderr, "%s %s refine=%s: %s\n", rows.back().map.c_str(),
+                       rows.back().partitioner.c_str(), refine ? "on" : "off", rows.back().status.c_str());
+        }
       }
     }
   }
@@ -484,6 +514,7 @@ int run_suite(const SuiteOptions& suite) {
   std::printf("\n");
   print_table(rows);
   print_paper_comparison(rows);
+  print_quality_summary(rows);
   print_ratios(rows);
   if (!suite.json_path.empty()) write_json(suite.json_path, rows, suite.runs);
   if (!suite.csv_path.empty()) write_csv(suite.csv_path, rows);
