@@ -21,4 +21,10 @@ if(BUILD_TESTING)
   add_test(NAME bench_smoke
            COMMAND gridsweep_bench --runs 1 --timeout-ms 60000 ${CMAKE_CURRENT_SOURCE_DIR}/smoke)
   set_tests_properties(bench_smoke PROPERTIES LABELS bench-smoke)
+  find_package(Python3 COMPONENTS Interpreter)
+  if(Python3_Interpreter_FOUND)
+    add_test(NAME bench_turn_bound COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/turn_bound_test.py)
+    set_tests_properties(bench_turn_bound PROPERTIES LABELS bench-smoke WORKING_DIRECTORY
+                                                     ${CMAKE_CURRENT_SOURCE_DIR})
+  endif()
 endif()
