@@ -12,8 +12,7 @@ namespace {
 
 using nlohmann::json;
 using testing::field_errors;
-using testing::has_only_error;
-using testing::map_json;
+using testing::only_field_error;
 using testing::request_json;
 using testing::robot_json;
 
@@ -106,22 +105,23 @@ TEST(RequestParser, IgnoresUnreachableCellsWhenAsked) {
 // ---- the document --------------------------------------------------------
 
 TEST(RequestParser, RefusesABodyThatIsNotAnObject) {
-  EXPECT_TRUE(has_only_error(json::array({1, 2, 3}), "",
-                             "must be a JSON object with map, robots and options, got an array of 3 items"));
+  EXPECT_TRUE(
+      only_field_error(json::array({1, 2, 3}), "",
+                       "must be a JSON object with map, robots and options, got an array of 3 items"));
 }
 
 TEST(RequestParser, SuggestsTheNearestTopLevelField) {
   json request = small_request();
   request["robts"] = request["robots"];
   EXPECT_TRUE(
-      has_only_error(request, "/robts", "is not a field of a plan request; did you mean \"robots\"?"));
+      only_field_error(request, "/robts", "is not a field of a plan request; did you mean \"robots\"?"));
 }
 
 TEST(RequestParser, ListsTheFieldsWhenNoneIsClose) {
   json request = small_request();
   request["colour"] = "red";
-  EXPECT_TRUE(has_only_error(request, "/colour",
-                             "is not a field of a plan request, which has map, robots and options"));
+  EXPECT_TRUE(only_field_error(request, "/colour",
+                               "is not a field of a plan request, which has map, robots and options"));
 }
 
 TEST(RequestParser, EscapesUnknownKeysInThePointer) {
@@ -135,8 +135,8 @@ TEST(RequestParser, EscapesUnknownKeysInThePointer) {
 TEST(RequestParser, DoesNotEchoALongUnknownKey) {
   json request = small_request();
   request[std::string(1000, 'x')] = 1;
-  EXPECT_TRUE(has_only_error(request, "",
-                             "has a field with a 1000-byte name, which is not a field of a plan request"));
+  EXPECT_TRUE(only_field_error(request, "",
+                               "has a field with a 1000-byte name, which is not a field of a plan request"));
 }
 
 TEST(RequestParser, RequiresAMap) {
@@ -151,8 +151,8 @@ TEST(RequestParser, RequiresAMap) {
 TEST(RequestParser, RequiresRobots) {
   json request = small_request();
   request.erase("robots");
-  EXPECT_TRUE(
-      has_only_error(request, "/robots", "is required: the robots, each with an id and a start [row, col]"));
+  EXPECT_TRUE(only_field_error(request, "/robots",
+                               "is required: the robots, each with an id and a start [row, col]"));
 }
 
 // ---- the map ---------------------------------------------------------------
@@ -160,41 +160,41 @@ TEST(RequestParser, RequiresRobots) {
 TEST(MapParser, RefusesAMapThatIsNotAnObject) {
   json request = small_request();
   request["map"] = "....";
-  EXPECT_TRUE(has_only_error(request, "/map",
-                             "must be an object with rows, cols and cells, got the string \"....\""));
+  EXPECT_TRUE(only_field_error(request, "/map",
+                               "must be an object with rows, cols and cells, got the string \"....\""));
 }
 
 TEST(MapParser, RequiresCells) {
   json request = small_request();
   request["map"].erase("cells");
-  EXPECT_TRUE(has_only_error(request, "/map/cells",
-                             "is required: one string per row, '.' for a free cell and '#' for an obstacle"));
+  EXPECT_TRUE(only_field_error(
+      request, "/map/cells", "is required: one string per row, '.' for a free cell and '#' for an obstacle"));
 }
 
 TEST(MapParser, RefusesAnUnknownMapField) {
   json request = small_request();
   request["map"]["colls"] = 4;
-  EXPECT_TRUE(has_only_error(request, "/map/colls", "is not a field of map; did you mean \"cols\"?"));
+  EXPECT_TRUE(only_field_error(request, "/map/colls", "is not a field of map; did you mean \"cols\"?"));
 }
 
 TEST(MapParser, RequiresRows) {
   json request = small_request();
   request["map"].erase("rows");
-  EXPECT_TRUE(has_only_error(request, "/map/rows", "is required: the number of rows of cells"));
+  EXPECT_TRUE(only_field_error(request, "/map/rows", "is required: the number of rows of cells"));
 }
 
 TEST(MapParser, RequiresCols) {
   json request = small_request();
   request["map"].erase("cols");
-  EXPECT_TRUE(has_only_error(request, "/map/cols", "is required: the number of cells in each row"));
+  EXPECT_TRUE(only_field_error(request, "/map/cols", "is required: the number of cells in each row"));
 }
 
 TEST(MapParser, RefusesARowCountThatIsNotAPositiveInteger) {
   json request = small_request();
   request["map"]["rows"] = 0;
-  EXPECT_TRUE(has_only_error(request, "/map/rows", "must be a positive integer, got 0"));
+  EXPECT_TRUE(only_field_error(request, "/map/rows", "must be a positive integer, got 0"));
   request["map"]["rows"] = 3.0;
-  EXPECT_TRUE(has_only_error(request, "/map/rows", "must be a positive integer, got 3.0"));
+  EXPECT_TRUE(only_field_error(request, "/map/rows", "must be a positive integer, got 3.0"));
 }
 
 TEST(MapParser, RefusesAMapLargerThanTheLimit) {
@@ -204,7 +204,7 @@ TEST(MapParser, RefusesAMapLargerThanTheLimit) {
                               {robot_json("r1", 0, 0)});
   RequestLimits limits;
   limits.max_cells = 10;
-  EXPECT_TRUE(has_only_error(request, "/map", "has 2x6 cells, more than the limit of 10", limits));
+  EXPECT_TRUE(only_field_error(request, "/map", "has 2x6 cells, more than the limit of 10", limits));
 }
 
 TEST(MapParser, RefusesHugeDimensionsWithoutOverflow) {
@@ -212,48 +212,49 @@ TEST(MapParser, RefusesHugeDimensionsWithoutOverflow) {
   request["map"]["rows"] = 4'000'000'000LL;
   request["map"]["cols"] = 4'000'000'000LL;
   EXPECT_TRUE(
-      has_only_error(request, "/map", "has 4000000000x4000000000 cells, more than the limit of 4194304"));
+      only_field_error(request, "/map", "has 4000000000x4000000000 cells, more than the limit of 4194304"));
 }
 
 TEST(MapParser, RefusesCellsThatAreNotAnArray) {
   json request = small_request();
   request["map"]["cells"] = "....";
-  EXPECT_TRUE(has_only_error(request, "/map/cells",
-                             "must be an array of strings, one per row, got the string \"....\""));
+  EXPECT_TRUE(only_field_error(request, "/map/cells",
+                               "must be an array of strings, one per row, got the string \"....\""));
 }
 
 TEST(MapParser, RefusesTheWrongNumberOfRows) {
   json request = small_request();
   request["map"]["rows"] = 4;
   request["robots"] = {robot_json("r1", 0, 0)};
-  EXPECT_TRUE(has_only_error(request, "/map/cells", "has 3 rows, but /map/rows is 4"));
+  EXPECT_TRUE(only_field_error(request, "/map/cells", "has 3 rows, but /map/rows is 4"));
 }
 
 TEST(MapParser, RefusesARowOfTheWrongLength) {
   json request = small_request();
   request["map"]["cells"][1] = ".#...";
-  EXPECT_TRUE(has_only_error(request, "/map/cells/1", "has 5 cells, but /map/cols is 4"));
+  EXPECT_TRUE(only_field_error(request, "/map/cells/1", "has 5 cells, but /map/cols is 4"));
 }
 
 TEST(MapParser, RefusesARowThatIsNotAString) {
   json request = small_request();
   request["map"]["cells"][2] = json::array({".", "."});
-  EXPECT_TRUE(has_only_error(request, "/map/cells/2",
-                             "must be a string of '.' (free) and '#' (obstacle), got an array of 2 items"));
+  EXPECT_TRUE(only_field_error(request, "/map/cells/2",
+                               "must be a string of '.' (free) and '#' (obstacle), got an array of 2 items"));
 }
 
 TEST(MapParser, RefusesACharacterOtherThanDotAndHash) {
   json request = small_request();
   request["map"]["cells"][1] = ".#x.";
-  EXPECT_TRUE(has_only_error(request, "/map/cells/1",
-                             "has \"x\" at column 2; a row holds only '.' (free) and '#' (obstacle)"));
+  EXPECT_TRUE(only_field_error(request, "/map/cells/1",
+                               "has \"x\" at column 2; a row holds only '.' (free) and '#' (obstacle)"));
 }
 
 TEST(MapParser, QuotesAMultiByteCharacterWhole) {
   json request = small_request();
   request["map"]["cells"][0] = "..\xC3\xA9.";
-  EXPECT_TRUE(has_only_error(request, "/map/cells/0",
-                             "has \"\xC3\xA9\" at column 2; a row holds only '.' (free) and '#' (obstacle)"));
+  EXPECT_TRUE(
+      only_field_error(request, "/map/cells/0",
+                       "has \"\xC3\xA9\" at column 2; a row holds only '.' (free) and '#' (obstacle)"));
 }
 
 TEST(MapParser, ReportsEveryBadRow) {
@@ -270,19 +271,20 @@ TEST(MapParser, ReportsEveryBadRow) {
 TEST(RobotParser, RefusesRobotsThatAreNotAnArray) {
   json request = small_request();
   request["robots"] = robot_json("r1", 0, 0);
-  EXPECT_TRUE(has_only_error(request, "/robots", "must be an array of robots, got an object"));
+  EXPECT_TRUE(only_field_error(request, "/robots", "must be an array of robots, got an object"));
 }
 
 TEST(RobotParser, RefusesNoRobots) {
   json request = small_request();
   request["robots"] = json::array();
-  EXPECT_TRUE(has_only_error(request, "/robots", "must list at least one robot"));
+  EXPECT_TRUE(only_field_error(request, "/robots", "must list at least one robot"));
 }
 
 TEST(RobotParser, RefusesMoreRobotsThanTheLimit) {
   RequestLimits limits;
   limits.max_robots = 1;
-  EXPECT_TRUE(has_only_error(small_request(), "/robots", "lists 2 robots, more than the limit of 1", limits));
+  EXPECT_TRUE(
+      only_field_error(small_request(), "/robots", "lists 2 robots, more than the limit of 1", limits));
 }
 
 TEST(RobotParser, RefusesMoreRobotsThanFreeCells) {
@@ -302,62 +304,63 @@ TEST(RobotParser, RefusesARobotThatIsNotAnObject) {
   json request = small_request();
   request["robots"][1] = "r2";
   EXPECT_TRUE(
-      has_only_error(request, "/robots/1", "must be an object with id and start, got the string \"r2\""));
+      only_field_error(request, "/robots/1", "must be an object with id and start, got the string \"r2\""));
 }
 
 TEST(RobotParser, RefusesAnUnknownRobotField) {
   json request = small_request();
   request["robots"][0]["sped"] = 2;
   EXPECT_TRUE(
-      has_only_error(request, "/robots/0/sped", "is not a field of a robot; did you mean \"speed\"?"));
+      only_field_error(request, "/robots/0/sped", "is not a field of a robot; did you mean \"speed\"?"));
 }
 
 TEST(RobotParser, RequiresAnId) {
   json request = small_request();
   request["robots"][1].erase("id");
-  EXPECT_TRUE(has_only_error(request, "/robots/1/id", "is required: a unique, non-empty name for the robot"));
+  EXPECT_TRUE(
+      only_field_error(request, "/robots/1/id", "is required: a unique, non-empty name for the robot"));
 }
 
 TEST(RobotParser, RefusesAnIdThatIsNotAString) {
   json request = small_request();
   request["robots"][1]["id"] = 2;
-  EXPECT_TRUE(has_only_error(request, "/robots/1/id", "must be a non-empty string, got 2"));
+  EXPECT_TRUE(only_field_error(request, "/robots/1/id", "must be a non-empty string, got 2"));
 }
 
 TEST(RobotParser, RefusesAnEmptyId) {
   json request = small_request();
   request["robots"][0]["id"] = "";
-  EXPECT_TRUE(has_only_error(request, "/robots/0/id", "must not be empty"));
+  EXPECT_TRUE(only_field_error(request, "/robots/0/id", "must not be empty"));
 }
 
 TEST(RobotParser, RefusesAnOverlongId) {
   json request = small_request();
   request["robots"][0]["id"] = std::string(101, 'r');
-  EXPECT_TRUE(has_only_error(request, "/robots/0/id", "is 101 bytes long; an id holds at most 100"));
+  EXPECT_TRUE(only_field_error(request, "/robots/0/id", "is 101 bytes long; an id holds at most 100"));
 }
 
 TEST(RobotParser, RefusesADuplicateId) {
   json request = small_request();
   request["robots"][1]["id"] = "r1";
   EXPECT_TRUE(
-      has_only_error(request, "/robots/1/id", "id 'r1' is already used by /robots/0; ids must be unique"));
+      only_field_error(request, "/robots/1/id", "id 'r1' is already used by /robots/0; ids must be unique"));
 }
 
 TEST(RobotParser, RequiresAStart) {
   json request = small_request();
   request["robots"][1].erase("start");
-  EXPECT_TRUE(
-      has_only_error(request, "/robots/1/start", "is required: [row, col] of the cell the robot starts on"));
+  EXPECT_TRUE(only_field_error(request, "/robots/1/start",
+                               "is required: [row, col] of the cell the robot starts on"));
 }
 
 TEST(RobotParser, RefusesAStartThatIsNotTwoIntegers) {
   json request = small_request();
   request["robots"][1]["start"] = {2, 3, 0};
-  EXPECT_TRUE(has_only_error(request, "/robots/1/start",
-                             "must be [row, col], two integers, got an array of 3 items"));
+  EXPECT_TRUE(only_field_error(request, "/robots/1/start",
+                               "must be [row, col], two integers, got an array of 3 items"));
   request["robots"][1]["start"] = {2, 1.5};
-  EXPECT_TRUE(has_only_error(request, "/robots/1/start",
-                             "must be [row, col], two integers, got an array of 2 items"));
+  EXPECT_TRUE(only_field_error(request, "/robots/1/start",
+                               "must be [row, col], two integers, got an array of 2 items"));
 }
 
 TEST(RobotParser, RefusesAStartOutsideTheMap) {
@@ -366,14 +369,14 @@ TEST(RobotParser, RefusesAStartOutsideTheMap) {
 ....)",
                                     {robot_json("r1", 0, 0), robot_json("r2", 2, 1)});
   EXPECT_TRUE(
-      has_only_error(request, "/robots/1/start", "must be [row, col] inside the 2x4 map, got [2, 1]"));
+      only_field_error(request, "/robots/1/start", "must be [row, col] inside the 2x4 map, got [2, 1]"));
 }
 
 TEST(RobotParser, RefusesANegativeStart) {
   json request = small_request();
   request["robots"][0]["start"] = {-1, 0};
   EXPECT_TRUE(
-      has_only_error(request, "/robots/0/start", "must be [row, col] inside the 3x4 map, got [-1, 0]"));
+      only_field_error(request, "/robots/0/start", "must be [row, col] inside the 3x4 map, got [-1, 0]"));
 }
 
 TEST(RobotParser, RefusesANegativeStartEvenWhenTheMapIsInvalid) {
@@ -393,7 +396,7 @@ TEST(RobotParser, RefusesAStartOnAnObstacle) {
 ........
 .......#)",
                                     {robot_json("r1", 0, 0), robot_json("r2", 3, 7)});
-  EXPECT_TRUE(has_only_error(request, "/robots/1/start", "robot 'r2' starts on an obstacle at [3, 7]"));
+  EXPECT_TRUE(only_field_error(request, "/robots/1/start", "robot 'r2' starts on an obstacle at [3, 7]"));
 }
 
 TEST(RobotParser, NamesARobotWithoutAValidIdByItsPointer) {
@@ -409,16 +412,16 @@ TEST(RobotParser, RefusesTwoRobotsOnOneCell) {
   json request = small_request();
   request["robots"].push_back(robot_json("r3", 0, 0));
   EXPECT_TRUE(
-      has_only_error(request, "/robots/2/start",
-                     "robot 'r3' starts at [0, 0], where robot 'r1' (/robots/0) starts too; starts must be "
-                     "distinct"));
+      only_field_error(request, "/robots/2/start",
+                       "robot 'r3' starts at [0, 0], where robot 'r1' (/robots/0) starts too; starts must be "
+                       "distinct"));
 }
 
 TEST(RobotParser, RefusesASpeedOutsideItsRange) {
   json request = small_request();
   request["robots"][0]["speed"] = 0;
-  EXPECT_TRUE(has_only_error(request, "/robots/0/speed",
-                             "must be a number from 0.001 to 1000 (cells per unit time), got 0"));
+  EXPECT_TRUE(only_field_error(request, "/robots/0/speed",
+                               "must be a number from 0.001 to 1000 (cells per unit time), got 0"));
   // Positive but so small that every time the plan reports would be infinite.
   request["robots"][0]["speed"] = 5e-324;
   EXPECT_EQ(field_errors(request).size(), 1u);
@@ -426,8 +429,8 @@ TEST(RobotParser, RefusesASpeedOutsideItsRange) {
   EXPECT_EQ(field_errors(request).size(), 1u);
   request["robots"][0]["speed"] = "fast";
   EXPECT_TRUE(
-      has_only_error(request, "/robots/0/speed",
-                     "must be a number from 0.001 to 1000 (cells per unit time), got the string \"fast\""));
+      only_field_error(request, "/robots/0/speed",
+                       "must be a number from 0.001 to 1000 (cells per unit time), got the string \"fast\""));
 }
 
 TEST(RobotParser, ClipsLongStringsInMessages) {
@@ -443,7 +446,7 @@ TEST(RobotParser, ClipsLongStringsInMessages) {
 TEST(RobotParser, QuotesInvalidUtf8FromADocumentBuiltInCode) {
   json request = small_request();
   request["robots"][0]["speed"] = "f\xFF";
-  EXPECT_TRUE(has_only_error(
+  EXPECT_TRUE(only_field_error(
       request, "/robots/0/speed",
       "must be a number from 0.001 to 1000 (cells per unit time), got the string \"f\xEF\xBF\xBD\""));
 }
@@ -456,9 +459,9 @@ TEST(Reachability, RefusesOneUnreachableCell) {
 ...##)",
                                     {robot_json("r1", 0, 0)});
   EXPECT_TRUE(
-      has_only_error(request, "/map",
-                     "1 free cell cannot be reached from any robot start: [0, 4]; give it a robot, block "
-                     "it with '#', or set options.unreachable to \"ignore\""));
+      only_field_error(request, "/map",
+                       "1 free cell cannot be reached from any robot start: [0, 4]; give it a robot, block "
+                       "it with '#', or set options.unreachable to \"ignore\""));
 }
 
 TEST(Reachability, ReportsTheCountAndAFewExamples) {
@@ -467,10 +470,10 @@ TEST(Reachability, ReportsTheCountAndAFewExamples) {
 ..#....)",
                                     {robot_json("r1", 0, 0)});
   EXPECT_TRUE(
-      has_only_error(request, "/map",
-                     "8 free cells cannot be reached from any robot start, e.g. [0, 3], [0, 4], [0, 5], "
-                     "[0, 6] and [1, 3]; give them a robot, block them with '#', or set "
-                     "options.unreachable to \"ignore\""));
+      only_field_error(request, "/map",
+                       "8 free cells cannot be reached from any robot start, e.g. [0, 3], [0, 4], [0, 5], "
+                       "[0, 6] and [1, 3]; give them a robot, block them with '#', or set "
+                       "options.unreachable to \"ignore\""));
 }
 
 TEST(Reachability, IsNotGuessedWhenThePolicyIsInvalid) {
@@ -479,113 +482,113 @@ TEST(Reachability, IsNotGuessedWhenThePolicyIsInvalid) {
 ..#.)",
                               {robot_json("r1", 0, 0)});
   request["options"] = {{"unreachable", "skip"}};
-  EXPECT_TRUE(has_only_error(request, "/options/unreachable",
-                             "must be \"reject\" or \"ignore\", got the string \"skip\""));
+  EXPECT_TRUE(only_field_error(request, "/options/unreachable",
+                               "must be \"reject\" or \"ignore\", got the string \"skip\""));
 }
 
 // ---- options -------------------------------------------------------------
 
 TEST(OptionsParser, RefusesOptionsThatAreNotAnObject) {
   EXPECT_TRUE(
-      has_only_error(with_options(json::array()), "/options", "must be an object, got an empty array"));
+      only_field_error(with_options(json::array()), "/options", "must be an object, got an empty array"));
 }
 
 TEST(OptionsParser, SuggestsTheNearestOption) {
-  EXPECT_TRUE(has_only_error(with_options({{"partitoner", "rpep"}}), "/options/partitoner",
-                             "is not a field of options; did you mean \"partitioner\"?"));
+  EXPECT_TRUE(only_field_error(with_options({{"partitoner", "rpep"}}), "/options/partitoner",
+                               "is not a field of options; did you mean \"partitioner\"?"));
 }
 
 TEST(OptionsParser, ListsTheOptionsWhenNoneIsClose) {
-  EXPECT_TRUE(has_only_error(
+  EXPECT_TRUE(only_field_error(
       with_options({{"algorithm", "fast"}}), "/options/algorithm",
       "is not a field of options, which has partitioner, k1, k2, supplemental_paths, seed, "
       "timeout_ms, unreachable, refine, time_limit_ms, refine_iterations, turn_cost and darp"));
 }
 
 TEST(OptionsParser, RefusesAnUnknownPartitioner) {
-  EXPECT_TRUE(has_only_error(with_options({{"partitioner", "RPEP"}}), "/options/partitioner",
-                             "must be \"rpep\", \"darp\" or \"voronoi\", got the string \"RPEP\""));
+  EXPECT_TRUE(only_field_error(with_options({{"partitioner", "RPEP"}}), "/options/partitioner",
+                               "must be \"rpep\", \"darp\" or \"voronoi\", got the string \"RPEP\""));
 }
 
 TEST(OptionsParser, RefusesK1OutsideZeroToOne) {
-  EXPECT_TRUE(has_only_error(with_options({{"k1", 1.5}}), "/options/k1",
-                             "must be a number from 0.0 to 1.0, got 1.5"));
+  EXPECT_TRUE(only_field_error(with_options({{"k1", 1.5}}), "/options/k1",
+                               "must be a number from 0.0 to 1.0, got 1.5"));
 }
 
 TEST(OptionsParser, RefusesK2OfTheWrongType) {
-  EXPECT_TRUE(has_only_error(with_options({{"k2", "0.5"}}), "/options/k2",
-                             "must be a number from 0.0 to 1.0, got the string \"0.5\""));
+  EXPECT_TRUE(only_field_error(with_options({{"k2", "0.5"}}), "/options/k2",
+                               "must be a number from 0.0 to 1.0, got the string \"0.5\""));
 }
 
 TEST(OptionsParser, RefusesSupplementalPathsOutOfRange) {
-  EXPECT_TRUE(has_only_error(with_options({{"supplemental_paths", 0}}), "/options/supplemental_paths",
-                             "must be an integer from 1 to 64, got 0"));
-  EXPECT_TRUE(has_only_error(with_options({{"supplemental_paths", 8.5}}), "/options/supplemental_paths",
-                             "must be an integer from 1 to 64, got 8.5"));
+  EXPECT_TRUE(only_field_error(with_options({{"supplemental_paths", 0}}), "/options/supplemental_paths",
+                               "must be an integer from 1 to 64, got 0"));
+  EXPECT_TRUE(only_field_error(with_options({{"supplemental_paths", 8.5}}), "/options/supplemental_paths",
+                               "must be an integer from 1 to 64, got 8.5"));
 }
 
 TEST(OptionsParser, RefusesANegativeSeed) {
-  EXPECT_TRUE(has_only_error(with_options({{"seed", -1}}), "/options/seed",
-                             "must be a non-negative integer, got -1"));
+  EXPECT_TRUE(only_field_error(with_options({{"seed", -1}}), "/options/seed",
+                               "must be a non-negative integer, got -1"));
 }
 
 TEST(OptionsParser, RefusesATimeoutAboveTheLimit) {
-  EXPECT_TRUE(has_only_error(with_options({{"timeout_ms", 300001}}), "/options/timeout_ms",
-                             "must be an integer from 1 to 300000 (milliseconds), got 300001"));
+  EXPECT_TRUE(only_field_error(with_options({{"timeout_ms", 300001}}), "/options/timeout_ms",
+                               "must be an integer from 1 to 300000 (milliseconds), got 300001"));
 }
 
 TEST(OptionsParser, TakesTheTimeoutLimitFromTheCaller) {
   RequestLimits limits;
   limits.max_timeout_ms = 1000;
-  EXPECT_TRUE(has_only_error(with_options({{"timeout_ms", 1001}}), "/options/timeout_ms",
-                             "must be an integer from 1 to 1000 (milliseconds), got 1001", limits));
+  EXPECT_TRUE(only_field_error(with_options({{"timeout_ms", 1001}}), "/options/timeout_ms",
+                               "must be an integer from 1 to 1000 (milliseconds), got 1001", limits));
 }
 
 TEST(OptionsParser, RefusesARefineThatIsNotABoolean) {
   EXPECT_TRUE(
-      has_only_error(with_options({{"refine", 1}}), "/options/refine", "must be true or false, got 1"));
+      only_field_error(with_options({{"refine", 1}}), "/options/refine", "must be true or false, got 1"));
 }
 
 TEST(OptionsParser, RefusesANegativeTimeLimit) {
-  EXPECT_TRUE(has_only_error(
+  EXPECT_TRUE(only_field_error(
       with_options({{"time_limit_ms", -5}}), "/options/time_limit_ms",
       "must be an integer from 0 to 300000 (milliseconds; 0 for the planner's default), got -5"));
 }
 
 TEST(OptionsParser, RefusesRefineIterationsOutOfRange) {
   EXPECT_TRUE(
-      has_only_error(with_options({{"refine_iterations", 10'000'001}}), "/options/refine_iterations",
-                     "must be an integer from 0 to 10000000 (0 for as many as time allows), got 10000001"));
+      only_field_error(with_options({{"refine_iterations", 10'000'001}}), "/options/refine_iterations",
+                       "must be an integer from 0 to 10000000 (0 for as many as time allows), got 10000001"));
 }
 
 TEST(OptionsParser, RefusesANegativeTurnCost) {
-  EXPECT_TRUE(has_only_error(with_options({{"turn_cost", -0.5}}), "/options/turn_cost",
-                             "must be a number from 0.0 to 1000.0, got -0.5"));
+  EXPECT_TRUE(only_field_error(with_options({{"turn_cost", -0.5}}), "/options/turn_cost",
+                               "must be a number from 0.0 to 1000.0, got -0.5"));
 }
 
 TEST(OptionsParser, RefusesDarpThatIsNotAnObject) {
-  EXPECT_TRUE(has_only_error(with_options({{"darp", true}}), "/options/darp",
-                             "must be an object with max_iter, cc_variation and random_level, got true"));
+  EXPECT_TRUE(only_field_error(with_options({{"darp", true}}), "/options/darp",
+                               "must be an object with max_iter, cc_variation and random_level, got true"));
 }
 
 TEST(OptionsParser, RefusesAnUnknownDarpField) {
-  EXPECT_TRUE(has_only_error(with_options({{"darp", {{"max_iters", 5}}}}), "/options/darp/max_iters",
-                             "is not a field of options.darp; did you mean \"max_iter\"?"));
+  EXPECT_TRUE(only_field_error(with_options({{"darp", {{"max_iters", 5}}}}), "/options/darp/max_iters",
+                               "is not a field of options.darp; did you mean \"max_iter\"?"));
 }
 
 TEST(OptionsParser, RefusesDarpMaxIterOutOfRange) {
-  EXPECT_TRUE(has_only_error(with_options({{"darp", {{"max_iter", 0}}}}), "/options/darp/max_iter",
-                             "must be an integer from 1 to 1000000, got 0"));
+  EXPECT_TRUE(only_field_error(with_options({{"darp", {{"max_iter", 0}}}}), "/options/darp/max_iter",
+                               "must be an integer from 1 to 1000000, got 0"));
 }
 
 TEST(OptionsParser, RefusesDarpCcVariationOutOfRange) {
-  EXPECT_TRUE(has_only_error(with_options({{"darp", {{"cc_variation", 2}}}}), "/options/darp/cc_variation",
-                             "must be a number from 0.0 to 1.0, got 2"));
+  EXPECT_TRUE(only_field_error(with_options({{"darp", {{"cc_variation", 2}}}}), "/options/darp/cc_variation",
+                               "must be a number from 0.0 to 1.0, got 2"));
 }
 
 TEST(OptionsParser, RefusesDarpRandomLevelOfTheWrongType) {
-  EXPECT_TRUE(has_only_error(with_options({{"darp", {{"random_level", nullptr}}}}),
-                             "/options/darp/random_level", "must be a number from 0.0 to 1.0, got null"));
+  EXPECT_TRUE(only_field_error(with_options({{"darp", {{"random_level", nullptr}}}}),
+                               "/options/darp/random_level", "must be a number from 0.0 to 1.0, got null"));
 }
 
 // ---- many errors at once ---------------------------------------------------

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "api/request.hpp"
+#include "tests/support/request_errors.hpp"
 
 namespace gridsweep::api::testing {
 
@@ -54,16 +55,6 @@ inline std::vector<FieldError> field_errors(const nlohmann::json& request, const
   return problem->errors;
 }
 
-inline ::testing::AssertionResult has_only_error(const nlohmann::json& request, std::string_view path,
-                                                 std::string_view message, const RequestLimits& limits = {}) {
-  const auto errors = field_errors(request, limits);
-  if (errors.size() == 1 && errors[0].path == path && errors[0].message == message) {
-    return ::testing::AssertionSuccess();
-  }
-  auto failure = ::testing::AssertionFailure()
-                 << "expected only " << path << ": " << message << "\ngot " << errors.size() << " errors:";
-  for (const auto& e : errors) failure << "\n  " << e.path << ": " << e.message;
-  return failure;
-}
+using testing_support::only_field_error;
 
 }  // namespace gridsweep::api::testing

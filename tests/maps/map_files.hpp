@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "api/request.hpp"
+#include "tests/support/request_errors.hpp"
 
 namespace gridsweep::maps_testing {
 
@@ -123,24 +124,6 @@ inline std::variant<api::PlanRequest, api::ProblemDetails> parse(const nlohmann:
   return api::parse_plan_request(request, limits);
 }
 
-/// The only field error of a refused request, or a failure saying what came.
-inline ::testing::AssertionResult only_error(const nlohmann::json& request, std::string_view path,
-                                             std::string_view message,
-                                             const api::RequestLimits& limits = {}) {
-  const auto result = parse(request, limits);
-  const auto* problem = std::get_if<api::ProblemDetails>(&result);
-  if (problem == nullptr) return ::testing::AssertionFailure() << "the request was accepted";
-  if (problem->code != api::ErrorCode::kInvalidRequest || problem->status() != 422) {
-    return ::testing::AssertionFailure() << "refused with status " << problem->status() << ", not 422";
-  }
-  const auto& errors = problem->errors;
-  if (errors.size() == 1 && errors[0].path == path && errors[0].message == message) {
-    return ::testing::AssertionSuccess();
-  }
-  auto failure = ::testing::AssertionFailure()
-                 << "expected only " << path << ": " << message << "\ngot " << errors.size() << " errors:";
-  for (const auto& e : errors) failure << "\n  " << e.path << ": " << e.message;
-  return failure;
-}
+using testing_support::only_field_error;
 
 }  // namespace gridsweep::maps_testing

@@ -245,7 +245,7 @@ TEST(MapServerPair, ImageRowZeroIsTheTopOfTheMap) {
   EXPECT_FALSE(request->problem.grid().is_free(Cell{0, 0}));
   EXPECT_TRUE(request->problem.grid().is_free(Cell{2, 0}));
   EXPECT_EQ(request->problem.robots()[0].start, (Cell{2, 0}));
-  EXPECT_TRUE(maps_testing::only_error(
+  EXPECT_TRUE(maps_testing::only_field_error(
       maps_testing::world_request(map, {maps_testing::position_robot("r1", 0.5, 2.5)}), "/robots/0/position",
       "robot 'r1' at (0.5, 2.5) lands on coverage cell [0, 0], which is blocked: a map pixel under it is "
       "occupied"));

@@ -137,8 +137,8 @@ json image_request(const std::string& base64_text) {
 
 ::testing::AssertionResult refused_as(std::string_view pgm, std::string_view message,
                                       const api::RequestLimits& limits = {}) {
-  return maps_testing::only_error(image_request(maps_testing::base64(pgm)), "/map/image/pgm_base64", message,
-                                  limits);
+  return maps_testing::only_field_error(image_request(maps_testing::base64(pgm)), "/map/image/pgm_base64",
+                                        message, limits);
 }
 
 TEST(MalformedPgm, AnEmptyImage) {
@@ -256,32 +256,33 @@ TEST(MalformedPgm, AnAsciiRasterThatIsNotNumbers) {
 TEST(MalformedPgm, BadBase64) {
   const std::string path = "/map/image/pgm_base64";
   EXPECT_TRUE(
-      maps_testing::only_error(image_request("UDUK!!!!"), path,
-                               "has '!' at character 4, which is not base64 (A-Z, a-z, 0-9, + and /)"));
+      maps_testing::only_field_error(image_request("UDUK!!!!"), path,
+                                     "has '!' at character 4, which is not base64 (A-Z, a-z, 0-9, + and /)"));
+  EXPECT_TRUE(maps_testing::only_field_error(
+      image_request("UDUK\xc3\xa9"), path,
+      "has the byte 0xC3 at character 4, which is not base64 (A-Z, a-z, 0-9, + "
+      "and /)"));
+  EXPECT_TRUE(maps_testing::only_field_error(
+      image_request("UD==UDUK"), path, "has 'U' at character 4 after '=' padding, which only ends the text"));
   EXPECT_TRUE(
-      maps_testing::only_error(image_request("UDUK\xc3\xa9"), path,
-                               "has the byte 0xC3 at character 4, which is not base64 (A-Z, a-z, 0-9, + "
-                               "and /)"));
-  EXPECT_TRUE(maps_testing::only_error(image_request("UD==UDUK"), path,
-                                       "has 'U' at character 4 after '=' padding, which only ends the text"));
-  EXPECT_TRUE(maps_testing::only_error(image_request("UDUKM"), path,
-                                       "is not whole base64: its 5 characters leave one over, which holds no "
-                                       "whole byte"));
-  EXPECT_TRUE(maps_testing::only_error(
+      maps_testing::only_field_error(image_request("UDUKM"), path,
+                                     "is not whole base64: its 5 characters leave one over, which holds no "
+                                     "whole byte"));
+  EXPECT_TRUE(maps_testing::only_field_error(
       image_request("UDU==="), path, "has 3 '=' after 3 characters; padding only fills the last group of 4"));
   EXPECT_TRUE(
-      maps_testing::only_error(image_request("UDUKMQ="), path,
-                               "has 1 '=' after 6 characters; padding only fills the last group of 4"));
+      maps_testing::only_field_error(image_request("UDUKMQ="), path,
+                                     "has 1 '=' after 6 characters; padding only fills the last group of 4"));
 }
 
 TEST(MalformedPgm, APgmThatIsNotAString) {
   json request = image_request("");
   request["map"]["image"]["pgm_base64"] = json::array({1, 2});
-  EXPECT_TRUE(maps_testing::only_error(request, "/map/image/pgm_base64",
-                                       "must be a string of base64, got an array of 2 items"));
+  EXPECT_TRUE(maps_testing::only_field_error(request, "/map/image/pgm_base64",
+                                             "must be a string of base64, got an array of 2 items"));
   request["map"]["image"].erase("pgm_base64");
-  EXPECT_TRUE(maps_testing::only_error(request, "/map/image/pgm_base64",
-                                       "is required: the map's PGM file (P5 or P2), base64-encoded"));
+  EXPECT_TRUE(maps_testing::only_field_error(request, "/map/image/pgm_base64",
+                                             "is required: the map's PGM file (P5 or P2), base64-encoded"));
 }
 
 }  // namespace

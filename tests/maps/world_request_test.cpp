@@ -15,7 +15,7 @@
 namespace gridsweep {
 namespace {
 
-using maps_testing::only_error;
+using maps_testing::only_field_error;
 using maps_testing::parse;
 using maps_testing::position_robot;
 using maps_testing::world_request;
@@ -237,97 +237,98 @@ TEST(WorldRequest, APositionAtACellCentreRoundTripsUnderARotatedOrigin) {
 // ---- positions that do not snap ---------------------------------------------
 
 TEST(RobotPosition, OnAnOccupiedCell) {
-  EXPECT_TRUE(
-      only_error(warehouse_request({position_robot("r1", 0.6, 1.2)}), "/robots/0/position",
-                 "robot 'r1' at (0.6, 1.2) lands on coverage cell [0, 1], which is blocked: a map pixel "
-                 "under it is occupied"));
+  EXPECT_TRUE(only_field_error(
+      warehouse_request({position_robot("r1", 0.6, 1.2)}), "/robots/0/position",
+      "robot 'r1' at (0.6, 1.2) lands on coverage cell [0, 1], which is blocked: a map pixel "
+      "under it is occupied"));
 }
 
 TEST(RobotPosition, OnAnUnknownCell) {
-  EXPECT_TRUE(
-      only_error(warehouse_request({position_robot("r1", -0.5, -0.2)}), "/robots/0/position",
-                 "robot 'r1' at (-0.5, -0.2) lands on coverage cell [1, 0], which is blocked: a map pixel "
-                 "under it is unknown, and map.unknown_is is \"obstacle\""));
+  EXPECT_TRUE(only_field_error(
+      warehouse_request({position_robot("r1", -0.5, -0.2)}), "/robots/0/position",
+      "robot 'r1' at (-0.5, -0.2) lands on coverage cell [1, 0], which is blocked: a map pixel "
+      "under it is unknown, and map.unknown_is is \"obstacle\""));
 }
 
 TEST(RobotPosition, OnAPartialEdgeCell) {
   // 0.8 m cells over the 3 m x 2 m map: 3 rows and 4 cols, the last
   // col and the top row reach past the map.
-  EXPECT_TRUE(
-      only_error(world_request(warehouse_map(0.8), {position_robot("r1", 2.0, 0.0)}), "/robots/0/position",
-                 "robot 'r1' at (2.0, 0.0) lands on coverage cell [2, 3], which is blocked: it reaches past "
-                 "the map's edge"));
+  EXPECT_TRUE(only_field_error(
+      world_request(warehouse_map(0.8), {position_robot("r1", 2.0, 0.0)}), "/robots/0/position",
+      "robot 'r1' at (2.0, 0.0) lands on coverage cell [2, 3], which is blocked: it reaches past "
+      "the map's edge"));
 }
 
 TEST(RobotPosition, OutsideTheMap) {
   EXPECT_TRUE(
-      only_error(warehouse_request({position_robot("r1", 5.0, 0.0)}), "/robots/0/position",
-                 "robot 'r1' at (5.0, 0.0) lands on cell [1, 6], outside the map's 2x3 coverage grid"));
-  EXPECT_TRUE(
-      only_error(warehouse_request({position_robot("r1", -2.0, 3.0)}), "/robots/0/position",
-                 "robot 'r1' at (-2.0, 3.0) lands on cell [-2, -1], outside the map's 2x3 coverage grid"));
+      only_field_error(warehouse_request({position_robot("r1", 5.0, 0.0)}), "/robots/0/position",
+                       "robot 'r1' at (5.0, 0.0) lands on cell [1, 6], outside the map's 2x3 coverage grid"));
+  EXPECT_TRUE(only_field_error(
+      warehouse_request({position_robot("r1", -2.0, 3.0)}), "/robots/0/position",
+      "robot 'r1' at (-2.0, 3.0) lands on cell [-2, -1], outside the map's 2x3 coverage grid"));
 }
 
 TEST(RobotPosition, TwoRobotsInOneCell) {
-  EXPECT_TRUE(
-      only_error(warehouse_request({position_robot("r1", 0.3, 0.2), position_robot("r2", 0.4, 0.1)}),
-                 "/robots/1/position",
-                 "robot 'r2' at (0.4, 0.1) snaps to cell [1, 1], where robot 'r1' (/robots/0) starts too; "
-                 "starts must be distinct"));
+  EXPECT_TRUE(only_field_error(
+      warehouse_request({position_robot("r1", 0.3, 0.2), position_robot("r2", 0.4, 0.1)}),
+      "/robots/1/position",
+      "robot 'r2' at (0.4, 0.1) snaps to cell [1, 1], where robot 'r1' (/robots/0) starts too; "
+      "starts must be distinct"));
 }
 
 TEST(RobotPosition, BothStartAndPosition) {
   json robot = position_robot("r1", 0.3, 0.2);
   robot["start"] = {1, 1};
-  EXPECT_TRUE(only_error(warehouse_request({robot}), "/robots/0",
-                         "robot 'r1' gives both start and position; give one of them"));
+  EXPECT_TRUE(only_field_error(warehouse_request({robot}), "/robots/0",
+                               "robot 'r1' gives both start and position; give one of them"));
 }
 
 TEST(RobotPosition, NeitherStartNorPosition) {
-  EXPECT_TRUE(only_error(warehouse_request({{{"id", "r1"}}}), "/robots/0/position",
-                         "is required: {x, y} in metres, or start [row, col] of a coverage cell"));
+  EXPECT_TRUE(only_field_error(warehouse_request({{{"id", "r1"}}}), "/robots/0/position",
+                               "is required: {x, y} in metres, or start [row, col] of a coverage cell"));
 }
 
 TEST(RobotPosition, NotAnObjectOfTwoNumbers) {
   json robot = position_robot("r1", 0.3, 0.2);
   robot["position"] = {0.3, 0.2};
-  EXPECT_TRUE(only_error(warehouse_request({robot}), "/robots/0/position",
-                         "must be {x, y}, in metres in the map frame, got an array of 2 items"));
+  EXPECT_TRUE(only_field_error(warehouse_request({robot}), "/robots/0/position",
+                               "must be {x, y}, in metres in the map frame, got an array of 2 items"));
   robot["position"] = {{"x", "0.3"}, {"y", 0.2}};
-  EXPECT_TRUE(
-      only_error(warehouse_request({robot}), "/robots/0/position/x",
-                 "must be a number of metres within 1e9 of the frame's origin, got the string \"0.3\""));
+  EXPECT_TRUE(only_field_error(
+      warehouse_request({robot}), "/robots/0/position/x",
+      "must be a number of metres within 1e9 of the frame's origin, got the string \"0.3\""));
   robot["position"] = {{"x", 0.3}};
-  EXPECT_TRUE(only_error(warehouse_request({robot}), "/robots/0/position/y",
-                         "is required: metres along the map frame's y axis"));
+  EXPECT_TRUE(only_field_error(warehouse_request({robot}), "/robots/0/position/y",
+                               "is required: metres along the map frame's y axis"));
   robot["position"] = {{"x", 0.3}, {"y", 0.2}, {"theta", 0.0}};
-  EXPECT_TRUE(only_error(warehouse_request({robot}), "/robots/0/position/theta",
-                         "is not a field of a position, which has x and y"));
+  EXPECT_TRUE(only_field_error(warehouse_request({robot}), "/robots/0/position/theta",
+                               "is not a field of a position, which has x and y"));
 }
 
 TEST(RobotPosition, OnlyOnMapsInWorldUnits) {
   const json map = {{"rows", 1}, {"cols", 2}, {"cells", json::array({".."})}};
   json robot = {{"id", "r1"}, {"start", {0, 0}}, {"position", {{"x", 0.5}, {"y", 0.5}}}};
-  EXPECT_TRUE(only_error({{"map", map}, {"robots", json::array({robot})}}, "/robots/0/position",
-                         "is only for maps in world units (map.occupancy or map.image)"));
+  EXPECT_TRUE(only_field_error({{"map", map}, {"robots", json::array({robot})}}, "/robots/0/position",
+                               "is only for maps in world units (map.occupancy or map.image)"));
   robot.erase("position");
   robot["speed_m_per_s"] = 1.0;
-  EXPECT_TRUE(only_error({{"map", map}, {"robots", json::array({robot})}}, "/robots/0/speed_m_per_s",
-                         "is only for maps in world units (map.occupancy or map.image)"));
+  EXPECT_TRUE(only_field_error({{"map", map}, {"robots", json::array({robot})}}, "/robots/0/speed_m_per_s",
+                               "is only for maps in world units (map.occupancy or map.image)"));
 }
 
 TEST(RobotMotion, RefusesBadSpeedsAndTurnTimes) {
   json robot = position_robot("r1", 0.3, 0.2);
   robot["speed_m_per_s"] = 0;
-  EXPECT_TRUE(only_error(warehouse_request({robot}), "/robots/0/speed_m_per_s",
-                         "must be a number of metres per second from 0.001 to 100, got 0"));
+  EXPECT_TRUE(only_field_error(warehouse_request({robot}), "/robots/0/speed_m_per_s",
+                               "must be a number of metres per second from 0.001 to 100, got 0"));
   robot["speed_m_per_s"] = 0.00001;
-  EXPECT_TRUE(only_error(warehouse_request({robot}), "/robots/0/speed_m_per_s",
-                         "must be a number of metres per second from 0.001 to 100, got 1e-05"));
+  EXPECT_TRUE(only_field_error(warehouse_request({robot}), "/robots/0/speed_m_per_s",
+                               "must be a number of metres per second from 0.001 to 100, got 1e-05"));
   robot.erase("speed_m_per_s");
   robot["turn_time_s"] = -1.5;
-  EXPECT_TRUE(only_error(warehouse_request({robot}), "/robots/0/turn_time_s",
-                         "must be a number of seconds from 0 to 86400 (the time one turn takes), got -1.5"));
+  EXPECT_TRUE(
+      only_field_error(warehouse_request({robot}), "/robots/0/turn_time_s",
+                       "must be a number of seconds from 0 to 86400 (the time one turn takes), got -1.5"));
 }
 
 // ---- the map's own fields -----------------------------------------------------
@@ -335,18 +336,18 @@ TEST(RobotMotion, RefusesBadSpeedsAndTurnTimes) {
 TEST(WorldMap, OneFormOnly) {
   json map = warehouse_map();
   map["cells"] = {".."};
-  EXPECT_TRUE(only_error(world_request(map, {position_robot("r1", 0.3, 0.2)}), "/map",
-                         "gives cells and occupancy; a map is one of cells, occupancy or image"));
+  EXPECT_TRUE(only_field_error(world_request(map, {position_robot("r1", 0.3, 0.2)}), "/map",
+                               "gives cells and occupancy; a map is one of cells, occupancy or image"));
 }
 
 TEST(WorldMap, CoverageCellsWithinTheLimit) {
   api::RequestLimits limits;
   limits.max_cells = 5;
-  EXPECT_TRUE(only_error(warehouse_request({position_robot("r1", 0.3, 0.2)}), "/map/coverage_cell_m",
-                         "makes a coverage grid of 2x3 cells, more than the limit of 5; use larger cells",
-                         limits));
-  EXPECT_TRUE(only_error(world_request(warehouse_map(0.00001), {position_robot("r1", 0.3, 0.2)}),
-                         "/map/coverage_cell_m", "must be a number from 0.0001 to 1000.0, got 1e-05"));
+  EXPECT_TRUE(only_field_error(
+      warehouse_request({position_robot("r1", 0.3, 0.2)}), "/map/coverage_cell_m",
+      "makes a coverage grid of 2x3 cells, more than the limit of 5; use larger cells", limits));
+  EXPECT_TRUE(only_field_error(world_request(warehouse_map(0.00001), {position_robot("r1", 0.3, 0.2)}),
+                               "/map/coverage_cell_m", "must be a number from 0.0001 to 1000.0, got 1e-05"));
 }
 
 // A map far smaller than one coverage cell has no cell at all; that is the
@@ -357,94 +358,99 @@ TEST(WorldMap, AMapSmallerThanACellIsRefused) {
        {{"width", 1}, {"height", 1}, {"resolution", 0.0001}, {"origin", {0.0, 0.0, 0.0}}, {"data", {0}}}},
       {"coverage_cell_m", 1000.0}};
   EXPECT_TRUE(
-      only_error(world_request(map, {position_robot("r1", 0.0, 0.0)}), "/map/coverage_cell_m",
-                 "makes a coverage grid of 0x0 cells: the whole map spans less than a millionth of one "
-                 "cell; use a smaller coverage_cell_m"));
+      only_field_error(world_request(map, {position_robot("r1", 0.0, 0.0)}), "/map/coverage_cell_m",
+                       "makes a coverage grid of 0x0 cells: the whole map spans less than a millionth of one "
+                       "cell; use a smaller coverage_cell_m"));
 }
 
 TEST(WorldMap, UnknownIsAndFrameId) {
   json map = warehouse_map();
   map["unknown_is"] = "maybe";
-  EXPECT_TRUE(only_error(world_request(map, {position_robot("r1", 0.3, 0.2)}), "/map/unknown_is",
-                         "must be \"obstacle\" or \"free\", got the string \"maybe\""));
+  EXPECT_TRUE(only_field_error(world_request(map, {position_robot("r1", 0.3, 0.2)}), "/map/unknown_is",
+                               "must be \"obstacle\" or \"free\", got the string \"maybe\""));
   map.erase("unknown_is");
   map["frame_id"] = "my map";
-  EXPECT_TRUE(only_error(world_request(map, {position_robot("r1", 0.3, 0.2)}), "/map/frame_id",
-                         "must be 1 to 100 letters, digits or _ - . / :, got the string \"my map\""));
+  EXPECT_TRUE(only_field_error(world_request(map, {position_robot("r1", 0.3, 0.2)}), "/map/frame_id",
+                               "must be 1 to 100 letters, digits or _ - . / :, got the string \"my map\""));
 }
 
 TEST(WorldMap, UnreachableCellsNameTheRemedyForAMapInMetres) {
   json request = warehouse_request({position_robot("r1", 0.3, 0.2)});
   request.erase("options");
   EXPECT_TRUE(
-      only_error(request, "/map",
-                 "1 free cell cannot be reached from any robot start: [0, 0]; give it a robot, or set "
-                 "options.unreachable to \"ignore\""));
+      only_field_error(request, "/map",
+                       "1 free cell cannot be reached from any robot start: [0, 0]; give it a robot, or set "
+                       "options.unreachable to \"ignore\""));
 }
 
 TEST(OccupancyMap, PixelsWithinTheLimitBeforeTheDataIsRead) {
   api::RequestLimits limits;
   limits.max_map_pixels = 20;
-  EXPECT_TRUE(only_error(warehouse_request({position_robot("r1", 0.3, 0.2)}), "/map/occupancy",
-                         "is 6x4 pixels, more than the limit of 20", limits));
+  EXPECT_TRUE(only_field_error(warehouse_request({position_robot("r1", 0.3, 0.2)}), "/map/occupancy",
+                               "is 6x4 pixels, more than the limit of 20", limits));
 }
 
 TEST(OccupancyMap, DataOfTheRightSizeAndRange) {
   json request = warehouse_request({position_robot("r1", 0.3, 0.2)});
   request["map"]["occupancy"]["data"].erase(0);
-  EXPECT_TRUE(only_error(request, "/map/occupancy/data", "has 23 values, but width * height is 24"));
+  EXPECT_TRUE(only_field_error(request, "/map/occupancy/data", "has 23 values, but width * height is 24"));
   request = warehouse_request({position_robot("r1", 0.3, 0.2)});
   request["map"]["occupancy"]["data"][3] = 101;
   request["map"]["occupancy"]["data"][7] = "0";
   request["map"]["occupancy"]["data"][8] = -2;
-  EXPECT_TRUE(
-      only_error(request, "/map/occupancy/data/3",
-                 "must be an integer from -1 (unknown) to 100 (occupied), got 101; 2 later values are out "
-                 "of range too"));
+  EXPECT_TRUE(only_field_error(
+      request, "/map/occupancy/data/3",
+      "must be an integer from -1 (unknown) to 100 (occupied), got 101; 2 later values are out "
+      "of range too"));
   request["map"]["occupancy"].erase("data");
-  EXPECT_TRUE(only_error(request, "/map/occupancy/data",
-                         "is required: width * height values, row 0 at the bottom, -1 unknown, 0 to 100"));
+  EXPECT_TRUE(
+      only_field_error(request, "/map/occupancy/data",
+                       "is required: width * height values, row 0 at the bottom, -1 unknown, 0 to 100"));
 }
 
 TEST(OccupancyMap, GeometryFields) {
   json request = warehouse_request({position_robot("r1", 0.3, 0.2)});
   request["map"]["occupancy"]["origin"] = {0.0, 0.0};
-  EXPECT_TRUE(
-      only_error(request, "/map/occupancy/origin",
-                 "must be [x, y, yaw]: metres within 1e9 of the frame's origin and a yaw from -2pi to 2pi "
-                 "radians, got an array of 2 items"));
+  EXPECT_TRUE(only_field_error(
+      request, "/map/occupancy/origin",
+      "must be [x, y, yaw]: metres within 1e9 of the frame's origin and a yaw from -2pi to 2pi "
+      "radians, got an array of 2 items"));
   request["map"]["occupancy"].erase("origin");
-  EXPECT_TRUE(only_error(request, "/map/occupancy/origin",
-                         "is required: [x, y, yaw] of the map's lower-left corner, in metres and radians"));
+  EXPECT_TRUE(
+      only_field_error(request, "/map/occupancy/origin",
+                       "is required: [x, y, yaw] of the map's lower-left corner, in metres and radians"));
   request = warehouse_request({position_robot("r1", 0.3, 0.2)});
   request["map"]["occupancy"]["resolution"] = 0;
-  EXPECT_TRUE(
-      only_error(request, "/map/occupancy/resolution", "must be a number from 0.0001 to 1000.0, got 0"));
+  EXPECT_TRUE(only_field_error(request, "/map/occupancy/resolution",
+                               "must be a number from 0.0001 to 1000.0, got 0"));
   request["map"]["occupancy"].erase("width");
   request["map"]["occupancy"]["resolution"] = 0.5;
-  EXPECT_TRUE(only_error(request, "/map/occupancy/width", "is required: the number of pixels in each row"));
+  EXPECT_TRUE(
+      only_field_error(request, "/map/occupancy/width", "is required: the number of pixels in each row"));
 }
 
 TEST(OccupancyMap, ThresholdsInOrder) {
   json request = warehouse_request({position_robot("r1", 0.3, 0.2)});
   request["map"]["occupancy"]["free_thresh"] = 0.7;
-  EXPECT_TRUE(only_error(request, "/map/occupancy/free_thresh",
-                         "is 0.7, above occupied_thresh (0.65); a pixel cannot be both free and occupied"));
+  EXPECT_TRUE(
+      only_field_error(request, "/map/occupancy/free_thresh",
+                       "is 0.7, above occupied_thresh (0.65); a pixel cannot be both free and occupied"));
   request["map"]["occupancy"]["free_thresh"] = 1.5;
-  EXPECT_TRUE(only_error(request, "/map/occupancy/free_thresh", "must be a number from 0.0 to 1.0, got 1.5"));
+  EXPECT_TRUE(
+      only_field_error(request, "/map/occupancy/free_thresh", "must be a number from 0.0 to 1.0, got 1.5"));
 }
 
 TEST(ImageMap, ModeAndNegate) {
   maps_testing::MapYaml yaml;
   json image = yaml.image_json(maps_testing::write_p5({1, 1, 255, {254}}));
   image["mode"] = "binary";
-  EXPECT_TRUE(only_error(world_request({{"image", image}}, {position_robot("r1", 0.25, 0.25)}),
-                         "/map/image/mode",
-                         "must be \"trinary\", \"scale\" or \"raw\", got the string \"binary\""));
+  EXPECT_TRUE(only_field_error(world_request({{"image", image}}, {position_robot("r1", 0.25, 0.25)}),
+                               "/map/image/mode",
+                               "must be \"trinary\", \"scale\" or \"raw\", got the string \"binary\""));
   image["mode"] = "trinary";
   image["negate"] = 2;
-  EXPECT_TRUE(only_error(world_request({{"image", image}}, {position_robot("r1", 0.25, 0.25)}),
-                         "/map/image/negate", "must be 0, 1, true or false, got 2"));
+  EXPECT_TRUE(only_field_error(world_request({{"image", image}}, {position_robot("r1", 0.25, 0.25)}),
+                               "/map/image/negate", "must be 0, 1, true or false, got 2"));
   image["negate"] = true;
   image["pgm_base64"] = maps_testing::base64(maps_testing::write_p5({1, 1, 255, {0}}));
   const auto result = parse(world_request({{"image", image}}, {position_robot("r1", 0.25, 0.25)}));
