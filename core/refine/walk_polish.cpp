@@ -205,10 +205,12 @@ class WalkPolisher {
   int d(int a, int b) const { return dist_[static_cast<std::size_t>(a) * static_cast<std::size_t>(n_) + b]; }
   int at(int position) const { return order_[static_cast<std::size_t>(position)]; }
   int position(int city) const { return pos_[static_cast<std::size_t>(city)]; }
-  int link(int i) const { return d(at(i), at(i + 1)); }
+  /// Kept per position, as the descent reads each link many times a move.
+  int link(int i) const { return links_[static_cast<std::size_t>(i)]; }
   /// Distance from position i's city to position j's, 0 past the end (an
   /// open tour ends anywhere).
   int link_to(int i, int j) const { return j < n_ ? d(at(i), at(j)) : 0; }
+  int link_or_end(int i) const { return i + 1 < n_ ? link(i) : 0; }
 
   /// A breadth-first search from every city, over the cities' own
   /// adjacency lists (built once, so the searches touch no grid).
@@ -265,50 +267,64 @@ class WalkPolisher {
 
   void reindex() {
     pos_.resize(static_cast<std::size_t>(n_));
+    links_.assign(static_cast<std::size_t>(n_), 0);
     cost_ = 0;
     for (int k = 0; k < n_; ++k) {
       pos_[static_cast<std::size_t>(at(k))] = k;
-      if (k + 1 < n_) cost_ += link(k);
+      if (k + 1 < n_) {
+        links_[static_cast<std::size_t>(k)] = d(at(k), at(k + 1));
+        cost_ += link(k);
+      }
     }
   }
 
+  /// After positions from..to changed: their cities' positions, and the
+  /// links into and out of them.
   void reindex(int from, int to) {
     for (int k = from; k <= to; ++k) pos_[static_cast<std::size_t>(at(k))] = k;
+    for (int k = std::max(from - 1, 0); k <= std::min(to, n_ - 2); ++k)
+      links_[static_cast<std::size_t>(k)] = d(at(k), at(k + 1));
     touched_from_ = std::min(touched_from_, from);
     touched_to_ = std::max(touched_to_, to);
   }
 
-  /// Reversing positions x..y (1 <= x < y).
-  TourMove reversal(int x, int y) const {
-    TourMove m{TourMove::Kind::kReverse, 0, x, y, 0, false};
-    m.delta = d(at(x - 1), at(y)) + link_to(x, y + 1) - link(x - 1) - link_to(y, y + 1);
-    return m;
+  /// Reversing positions x..y (1 <= x < y), kept when it beats `best`.
+  void try_reversal(TourMove& best, int x, int y) const {
+    const int delta = d(at(x - 1), at(y)) + link_to(x, y + 1) - link(x - 1) - link_or_end(y);
+    if (delta < best.delta) best = TourMove{TourMove::Kind::kReverse, delta, x, y, 0, false};
   }
 
-  /// Moving positions s..s+len-1 (s >= 1) to after position k, outside them.
-  TourMove shift(int s, int len, int k, bool reversed) const {
-    TourMove m{TourMove::Kind::kShift, 0, s, k, len, reversed};
+  /// Positions s..e of the tour, to be moved elsewhere; what taking them
+  /// out saves is the same wherever they go, so it is counted once.
+  struct Stretch {
+    int s, e, len, first, last, removed;
+  };
+  Stretch stretch(int s, int len) const {
     const int e = s + len - 1;
-    const int removed = link(s - 1) + link_to(e, e + 1) - link_to(s - 1, e + 1);
-    const int first = reversed ? at(e) : at(s);
-    const int last = reversed ? at(s) : at(e);
-    const int v = k + 1 < n_ ? at(k + 1) : -1;
-    const int added = d(at(k), first) + (v >= 0 ? d(last, v) - d(at(k), v) : 0);
-    m.delta = added - removed;
-    return m;
+    return {s, e, len, at(s), at(e), link(s - 1) + link_or_end(e) - link_to(s - 1, e + 1)};
   }
 
-  static void keep_better(TourMove& best, const TourMove& m) {
-    if (m.delta < best.delta) best = m;
+  /// The stretch moved to after position k (outside it), either way round,
+  /// each kept when it beats `best`.
+  void try_shifts(TourMove& best, const Stretch& st, int k) const {
+    const bool has_next = k + 1 < n_;
+    // The cities at k and k + 1 lie outside the stretch, so each link to it
+    // is a step at least: a move that cannot beat `best` is not looked at.
+    if ((has_next ? 2 - link(k) : 1) - st.removed >= best.delta) return;
+    const int u = at(k);
+    const int v = has_next ? at(k + 1) : -1;
+    const int kept = has_next ? -link(k) : 0;
+    const int forward = d(u, st.first) + (has_next ? d(st.last, v) : 0) + kept - st.removed;
+    if (forward < best.delta) best = TourMove{TourMove::Kind::kShift, forward, st.s, k, st.len, false};
+    const int backward = d(u, st.last) + (has_next ? d(st.first, v) : 0) + kept - st.removed;
+    if (backward < best.delta) best = TourMove{TourMove::Kind::kShift, backward, st.s, k, st.len, true};
   }
 
-  void shifts_next_to(TourMove& best, int s, int len, int city) const {
-    const int e = s + len - 1;
+  void shifts_next_to(TourMove& best, const Stretch& st, int city) const {
     const int k = position(city);
     for (const int after : {k, k - 1}) {
-      if (after < 0 || (after >= s - 1 && after <= e)) continue;
-      keep_better(best, shift(s, len, after, false));
-      keep_better(best, shift(s, len, after, true));
+      if (after < 0 || (after >= st.s - 1 && after <= st.e)) continue;
+      try_shifts(best, st, after);
     }
   }
 
@@ -322,24 +338,25 @@ class WalkPolisher {
     const int b = at(i + 1);
     for (int m = 0; m < kNearest && near(a)[m] >= 0; ++m) {
       const int j = position(near(a)[m]);
-      if (j > i + 1) keep_better(best, reversal(i + 1, j));
-      if (j + 1 < i) keep_better(best, reversal(j + 1, i));
+      if (j > i + 1) try_reversal(best, i + 1, j);
+      if (j + 1 < i) try_reversal(best, j + 1, i);
     }
     for (int m = 0; m < kNearest && near(b)[m] >= 0; ++m) {
       const int j = position(near(b)[m]);
-      if (j >= 1 && j < i) keep_better(best, reversal(j, i));
-      if (j > i + 2) keep_better(best, reversal(i + 1, j - 1));
+      if (j >= 1 && j < i) try_reversal(best, j, i);
+      if (j > i + 2) try_reversal(best, i + 1, j - 1);
     }
     for (int len = 1; len <= kMaxSegment; ++len) {
       // The stretch after the link, and the one before it, moved elsewhere.
       if (i + len < n_) {
-        for (int m = 0; m < kNearest && near(b)[m] >= 0; ++m) shifts_next_to(best, i + 1, len, near(b)[m]);
+        const Stretch after_link = stretch(i + 1, len);
+        for (int m = 0; m < kNearest && near(b)[m] >= 0; ++m) shifts_next_to(best, after_link, near(b)[m]);
         for (int m = 0; m < kNearest && near(at(i + len))[m] >= 0; ++m)
-          shifts_next_to(best, i + 1, len, near(at(i + len))[m]);
+          shifts_next_to(best, after_link, near(at(i + len))[m]);
       }
       if (i - len + 1 >= 1) {
-        for (int m = 0; m < kNearest && near(a)[m] >= 0; ++m)
-          shifts_next_to(best, i - len + 1, len, near(a)[m]);
+        const Stretch before_link = stretch(i - len + 1, len);
+        for (int m = 0; m < kNearest && near(a)[m] >= 0; ++m) shifts_next_to(best, before_link, near(a)[m]);
       }
       // A stretch near a moved into the gap.
       for (int m = 0; m < kNearest && near(a)[m] >= 0; ++m) {
@@ -348,8 +365,7 @@ class WalkPolisher {
           if (s < 1 || s + len - 1 >= n_ || (i >= s && i <= s + len - 1) ||
               (i + 1 >= s && i + 1 <= s + len - 1))
             continue;
-          keep_better(best, shift(s, len, i, false));
-          keep_better(best, shift(s, len, i, true));
+          try_shifts(best, stretch(s, len), i);
         }
       }
     }
@@ -384,11 +400,11 @@ class WalkPolisher {
     const int p2 = std::min(n_ - 1, p1 + 1 + rng.below(kKickWindow));
     const int p3 = std::min(n_, p2 + 1 + rng.below(kKickWindow));
     if (p2 >= p3) return;
-    const int before = link(p1 - 1) + link(p2 - 1) + link_to(p3 - 1, p3);
+    const int before = link(p1 - 1) + link(p2 - 1) + link_or_end(p3 - 1);
     std::rotate(order_.begin() + p1, order_.begin() + p2, order_.begin() + p3);
     const int middle = p1 + p3 - p2;
-    cost_ += link(p1 - 1) + link(middle - 1) + link_to(p3 - 1, p3) - before;
     reindex(p1, p3 - 1);
+    cost_ += link(p1 - 1) + link(middle - 1) + link_or_end(p3 - 1) - before;
     for (const int k : {p1 - 1, p1, middle - 1, middle, p3 - 1, p3}) wake_around(k);
   }
 
@@ -415,6 +431,7 @@ class WalkPolisher {
   std::vector<int> near_;
   std::vector<int> order_;
   std::vector<int> pos_;
+  std::vector<int> links_;    ///< links_[k]: distance from position k's city to k + 1's
   std::vector<int> waiting_;  ///< cities whose links the descent looks at next
   std::vector<char> waits_;
   int touched_from_ = 0;  ///< the stretch of positions changed since the last kick began
