@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <limits>
 
 namespace gridsweep::refine_detail {
@@ -47,6 +48,8 @@ struct TourMove {
 };
 
 class WalkPolisher {
+  static constexpr std::uint16_t kUnreached = std::numeric_limits<std::uint16_t>::max();
+
  public:
   explicit WalkPolisher(const LocalArea& area) : area_(area), n_(static_cast<int>(area.cells.size())) {
     city_of_.assign(static_cast<std::size_t>(area.grid.size()), -1);
@@ -57,8 +60,7 @@ class WalkPolisher {
 
   /// Whether every cell can reach every other (the distance table says).
   bool connected() const {
-    return std::find(dist_.begin(), dist_.begin() + n_, std::numeric_limits<std::uint16_t>::max()) ==
-           dist_.begin() + n_;
+    return std::find(dist_.begin(), dist_.begin() + n_, kUnreached) == dist_.begin() + n_;
   }
 
   /// The order of first visits of `cells` (local indices; those not in the
@@ -212,12 +214,15 @@ class WalkPolisher {
   int link_to(int i, int j) const { return j < n_ ? d(at(i), at(j)) : 0; }
   int link_or_end(int i) const { return i + 1 < n_ ? link(i) : 0; }
 
-  /// A breadth-first search from every city, over the cities' own
-  /// adjacency lists (built once, so the searches touch no grid).
+  /// Breadth-first searches over the cities' own adjacency lists (built
+  /// once, so the searches touch no grid): the table by 64 searches at a
+  /// time, one bit of a word each, as the table is the polisher's largest
+  /// cost; the near lists by a search from each city that stops as soon as
+  /// it has them.
   void measure_distances() {
-    constexpr std::uint16_t kUnreached = std::numeric_limits<std::uint16_t>::max();
     const auto n = static_cast<std::size_t>(n_);
-    std::vector<int> adjacency(n * 4, -1);
+    // n_ marks a missing neighbour, after the others.
+    std::vector<int> adjacency(n * 4, n_);
     std::array<int, 4> next{};
     for (int c = 0; c < n_; ++c) {
       const int count = area_.grid.free_neighbours(cell(c), next);
@@ -226,24 +231,64 @@ class WalkPolisher {
             city_of_[static_cast<std::size_t>(next[static_cast<std::size_t>(k)])];
     }
     dist_.assign(n * n, kUnreached);
-    near_.assign(n * kNearest, -1);
-    std::vector<int> queue(n);
+    for (int first = 0; first < n_; first += 64) measure_from(adjacency, first, std::min(64, n_ - first));
+    list_nearest(adjacency);
+  }
+
+  /// Distances from cities first..first+count-1, level by level: a bit set
+  /// in frontier[c] is a source whose search reached c in the last level.
+  void measure_from(const std::vector<int>& adjacency, int first, int count) {
+    const auto n = static_cast<std::size_t>(n_);
+    std::vector<std::uint64_t> seen(n, 0);
+    // One word more, for the missing neighbour: it stays empty.
+    std::vector<std::uint64_t> frontier(n + 1, 0);
+    std::vector<std::uint64_t> reached(n + 1, 0);
+    for (int b = 0; b < count; ++b) {
+      const std::size_t c = static_cast<std::size_t>(first) + static_cast<std::size_t>(b);
+      seen[c] = frontier[c] = std::uint64_t{1} << static_cast<unsigned>(b);
+      dist_[c * n + c] = 0;
+    }
+    for (int level = 1;; ++level) {
+      bool grew = false;
+      for (std::size_t c = 0; c < n; ++c) {
+        const int* around = &adjacency[c * 4];
+        const std::uint64_t fresh =
+            (frontier[static_cast<std::size_t>(around[0])] | frontier[static_cast<std::size_t>(around[1])] |
+             frontier[static_cast<std::size_t>(around[2])] | frontier[static_cast<std::size_t>(around[3])]) &
+            ~seen[c];
+        reached[c] = fresh;
+        if (fresh == 0) continue;
+        grew = true;
+        seen[c] |= fresh;
+        // The table is symmetric: row c, column of each source.
+        std::uint16_t* row = &dist_[c * n + static_cast<std::size_t>(first)];
+        for (std::uint64_t bits = fresh; bits != 0; bits &= bits - 1)
+          row[std::countr_zero(bits)] = static_cast<std::uint16_t>(level);
+      }
+      if (!grew) return;
+      frontier.swap(reached);
+    }
+  }
+
+  /// Each city's kNearest first cities reached by a breadth-first search
+  /// from it, in the order the search reaches them.
+  void list_nearest(const std::vector<int>& adjacency) {
+    near_.assign(static_cast<std::size_t>(n_) * kNearest, -1);
+    std::vector<int> stamp(static_cast<std::size_t>(n_), -1);
+    std::array<int, kNearest + 1> queue{};
     for (int source = 0; source < n_; ++source) {
-      std::uint16_t* row = &dist_[static_cast<std::size_t>(source) * n];
       int* listed = &near_[static_cast<std::size_t>(source) * kNearest];
       std::size_t tail = 0;
       queue[tail++] = source;
-      row[source] = 0;
-      for (std::size_t h = 0; h < tail; ++h) {
-        const int c = queue[h];
-        if (h > 0 && h <= kNearest) listed[h - 1] = c;
-        const int* around = &adjacency[static_cast<std::size_t>(c) * 4];
-        for (int k = 0; k < 4 && around[k] >= 0; ++k) {
-          const int j = around[k];
-          if (row[j] == kUnreached) {
-            row[j] = static_cast<std::uint16_t>(row[c] + 1);
-            queue[tail++] = j;
-          }
+      stamp[static_cast<std::size_t>(source)] = source;
+      for (std::size_t h = 0; h < tail && tail < queue.size(); ++h) {
+        const int* around = &adjacency[static_cast<std::size_t>(queue[h]) * 4];
+        for (int k = 0; k < 4 && around[k] < n_ && tail < queue.size(); ++k) {
+          const auto j = static_cast<std::size_t>(around[k]);
+          if (stamp[j] == source) continue;
+          stamp[j] = source;
+          listed[tail - 1] = around[k];
+          queue[tail++] = around[k];
         }
       }
     }
