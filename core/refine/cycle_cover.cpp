@@ -1,8 +1,8 @@
 #include <algorithm>
 #include <array>
+#include <cstdint>
 #include <numeric>
 #include <queue>
-#include <tuple>
 
 #include "core/refine/local_area.hpp"
 
@@ -19,13 +19,17 @@ class CycleCover {
         augment_(augment),
         succ_(static_cast<std::size_t>(grid_.size()), -1),
         pred_(static_cast<std::size_t>(grid_.size()), -1),
-        root_(static_cast<std::size_t>(grid_.size()), -1) {}
+        root_(static_cast<std::size_t>(grid_.size()), -1) {
+    survey();
+  }
 
   /// The walk round the start's cycle one way, then the other.
   std::array<std::vector<int>, 2> run() {
     make_blocks();
     match_dominoes();
     merge_all();
+    // The walks look up every neighbour's cycle: one step each from here on.
+    for (int c : area_.cells) root_[at(c)] = find(c);
     std::array<std::vector<int>, 2> walks;
     for (std::size_t way = 0; way < 2; ++way) {
       if (way == 1) reverse(find(area_.start));
@@ -39,7 +43,48 @@ class CycleCover {
 
  private:
   std::size_t at(int i) const { return static_cast<std::size_t>(i); }
-  bool inside(int row, int col) const { return grid_.is_free(Cell{row, col}); }
+
+  /// Each cell's neighbours in the area and each 2x2 window's cells are
+  /// looked at many times a run (blocks, joins, walks): both are worked out
+  /// once, as bits.
+  void survey() {
+    const int rows = grid_.rows();
+    const int cols = grid_.cols();
+    std::vector<char> in_area(static_cast<std::size_t>(grid_.size()), 0);
+    for (int c : area_.cells) in_area[at(c)] = 1;
+    whole_window_.assign(static_cast<std::size_t>(grid_.size()), 0);
+    for (int r = 0; r + 1 < rows; ++r) {
+      for (int w = r * cols; w < r * cols + cols - 1; ++w) {
+        whole_window_[at(w)] =
+            static_cast<char>(in_area[at(w)] != 0 && in_area[at(w + 1)] != 0 && in_area[at(w + cols)] != 0 &&
+                              in_area[at(w + cols + 1)] != 0);
+      }
+    }
+    around_.assign(static_cast<std::size_t>(grid_.size()), 0);
+    for (int c : area_.cells) {
+      const int row = c / cols;
+      const int col = c - row * cols;
+      // In kSteps order, as Grid::free_neighbours gives them.
+      const bool up = row > 0 && in_area[at(c - cols)] != 0;
+      const bool right = col + 1 < cols && in_area[at(c + 1)] != 0;
+      const bool down = row + 1 < rows && in_area[at(c + cols)] != 0;
+      const bool left = col > 0 && in_area[at(c - 1)] != 0;
+      around_[at(c)] =
+          static_cast<std::uint8_t>((up ? 1U : 0U) | (right ? 2U : 0U) | (down ? 4U : 0U) | (left ? 8U : 0U));
+    }
+  }
+
+  /// The neighbours of area cell i in the area, as Grid::free_neighbours.
+  int neighbours(int i, std::array<int, 4>& out) const {
+    const unsigned mask = around_[at(i)];
+    const int cols = grid_.cols();
+    std::size_t n = 0;
+    if ((mask & 1U) != 0) out[n++] = i - cols;
+    if ((mask & 2U) != 0) out[n++] = i + 1;
+    if ((mask & 4U) != 0) out[n++] = i + cols;
+    if ((mask & 8U) != 0) out[n++] = i - 1;
+    return static_cast<int>(n);
+  }
 
   int find(int c) {
     while (root_[at(c)] != c) c = root_[at(c)] = root_[at(root_[at(c)])];
@@ -64,17 +109,15 @@ class CycleCover {
     const int cols = grid_.cols();
     for (int r = 0; r + 1 < grid_.rows(); r += 2) {
       for (int c = 0; c + 1 < cols; c += 2) {
-        if (inside(r, c) && inside(r, c + 1) && inside(r + 1, c) && inside(r + 1, c + 1)) {
-          const int tl = r * cols + c;
-          new_cycle({tl, tl + 1, tl + 1 + cols, tl + cols});
-        }
+        const int tl = r * cols + c;
+        if (whole_window_[at(tl)] != 0) new_cycle({tl, tl + 1, tl + 1 + cols, tl + cols});
       }
     }
   }
 
   int free_loose_neighbours(int c) const {
     std::array<int, 4> next{};
-    const int n = grid_.free_neighbours(c, next);
+    const int n = neighbours(c, next);
     int d = 0;
     for (int k = 0; k < n; ++k) d += succ_[at(next[static_cast<std::size_t>(k)])] < 0 ? 1 : 0;
     return d;
@@ -102,7 +145,7 @@ class CycleCover {
       const int x = loose[k];
       if (mate_[at(x)] >= 0) continue;
       std::array<int, 4> next{};
-      const int n = grid_.free_neighbours(x, next);
+      const int n = neighbours(x, next);
       int best = -1;
       int best_degree = 5;
       for (int m = 0; m < n; ++m) {
@@ -146,7 +189,7 @@ class CycleCover {
     std::array<int, 4> next{};
     for (std::size_t h = 0; h < queue.size() && queue.size() <= 2 * limit; ++h) {
       const int u = queue[h];  // a cell reached by a matched edge (or x)
-      const int n = grid_.free_neighbours(u, next);
+      const int n = neighbours(u, next);
       for (int m = 0; m < n; ++m) {
         const int y = next[static_cast<std::size_t>(m)];
         if (succ_[at(y)] >= 0 || seen_[at(y)] == search_epoch_ || y == mate_[at(u)]) continue;
@@ -238,11 +281,7 @@ class CycleCover {
     return side_by_side ? Join{window, window + cols, window + 1, window + 1 + cols}
                         : Join{window, window + 1, window + cols, window + cols + 1};
   }
-  bool window_inside(int window) const {
-    const Cell c = grid_.cell(window);
-    return inside(c.row, c.col) && inside(c.row, c.col + 1) && inside(c.row + 1, c.col) &&
-           inside(c.row + 1, c.col + 1);
-  }
+  bool window_inside(int window) const { return whole_window_[at(window)] != 0; }
   bool joinable(const Join& j) {
     return edge_between(j.u, j.v) && edge_between(j.x, j.y) && find(j.u) != find(j.x);
   }
@@ -259,15 +298,37 @@ class CycleCover {
     return after - before;
   }
 
-  // (turns added, 1 when against the preferred direction, window, side by side)
-  using Candidate = std::tuple<int, int, int, bool>;
-  using Queue = std::priority_queue<Candidate, std::vector<Candidate>, std::greater<>>;
+  // (turns added, 1 when against the preferred direction, window, side by
+  // side), packed into one word whose order is that of the tuple, as the
+  // queue's comparisons are much of a run's work. Turns added lie in -8..8.
+  struct Candidate {
+    int delta;
+    int rank;
+    int window;
+    bool side_by_side;
+  };
+  static std::uint64_t pack(const Candidate& c) {
+    return (static_cast<std::uint64_t>(c.delta + 16) << 40U) | (static_cast<std::uint64_t>(c.rank) << 39U) |
+           (static_cast<std::uint64_t>(c.window) << 1U) | (c.side_by_side ? 1U : 0U);
+  }
+  static Candidate unpack(std::uint64_t key) {
+    return {static_cast<int>(key >> 40U) - 16, static_cast<int>((key >> 39U) & 1U),
+            static_cast<int>((key >> 1U) & ((std::uint64_t{1} << 38U) - 1)), (key & 1U) != 0};
+  }
+  using Queue = std::priority_queue<std::uint64_t, std::vector<std::uint64_t>, std::greater<>>;
+
+  /// False when the window makes no join now.
+  bool candidate(int window, bool side_by_side, std::uint64_t& key) {
+    if (window < 0 || window >= grid_.size() || !window_inside(window)) return false;
+    const Join j = join_at(window, side_by_side);
+    if (!joinable(j)) return false;
+    key = pack({turn_delta(j), side_by_side == rows_first_ ? 0 : 1, window, side_by_side});
+    return true;
+  }
 
   void offer(Queue& queue, int window, bool side_by_side) {
-    if (window < 0 || window >= grid_.size() || !window_inside(window)) return;
-    const Join j = join_at(window, side_by_side);
-    if (!joinable(j)) return;
-    queue.emplace(turn_delta(j), side_by_side == rows_first_ ? 0 : 1, window, side_by_side);
+    std::uint64_t key = 0;
+    if (candidate(window, side_by_side, key)) queue.push(key);
   }
 
   /// The windows that hold edge a-b, which a join has just made.
@@ -285,19 +346,23 @@ class CycleCover {
   }
 
   void merge_all() {
-    Queue queue;
+    // Heaped at once rather than pushed one by one; equal keys are the same
+    // candidate, so the order they come out in is the same either way.
+    std::vector<std::uint64_t> initial;
+    std::uint64_t key = 0;
     for (int window = 0; window < grid_.size(); ++window) {
-      offer(queue, window, true);
-      offer(queue, window, false);
+      if (candidate(window, true, key)) initial.push_back(key);
+      if (candidate(window, false, key)) initial.push_back(key);
     }
+    Queue queue(std::greater<>{}, std::move(initial));
     while (!queue.empty()) {
-      const auto [delta, rank, window, side_by_side] = queue.top();
+      const auto [delta, rank, window, side_by_side] = unpack(queue.top());
       queue.pop();
       const Join j = join_at(window, side_by_side);
       if (!joinable(j)) continue;
       const int now = turn_delta(j);
       if (now > delta) {
-        queue.emplace(now, rank, window, side_by_side);
+        queue.push(pack({now, rank, window, side_by_side}));
         continue;
       }
       try_join(j.u, j.v, j.x, j.y);
@@ -322,7 +387,7 @@ class CycleCover {
   void visit(EmitFrame& f, int cell, std::vector<int>& walk) {
     f.x = cell;
     f.k = 0;
-    f.n = grid_.free_neighbours(cell, f.next);
+    f.n = neighbours(cell, f.next);
     walk.push_back(cell);
   }
 
@@ -341,7 +406,7 @@ class CycleCover {
       int descend = -1;
       while (f.k < f.n) {
         const int y = f.next[static_cast<std::size_t>(f.k++)];
-        const int root = find(y);
+        const int root = root_[at(y)];  // flattened once the joins were done
         if (done_[at(root)] != 0) continue;
         done_[at(root)] = 1;
         descend = y;
@@ -375,6 +440,9 @@ class CycleCover {
   std::vector<char> done_;
   std::vector<int> mate_;  ///< domino partner of each loose cell, -1 when single
   std::vector<int> seen_;
+  std::vector<char> whole_window_;  ///< per window (its top-left cell), all four cells in the area
+  std::vector<std::uint8_t>
+      around_;  ///< per cell, bits of its neighbours in the area (up, right, down, left)
   int search_epoch_ = 0;
 };
 
