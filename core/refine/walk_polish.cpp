@@ -343,11 +343,17 @@ class WalkPolisher {
   /// out saves is the same wherever they go, so it is counted once.
   struct Stretch {
     int s, e, len, first, last, removed;
+    int span;  ///< distance between its ends
   };
   Stretch stretch(int s, int len) const {
     const int e = s + len - 1;
-    return {s, e, len, at(s), at(e), link(s - 1) + link_or_end(e) - link_to(s - 1, e + 1)};
+    return {s, e, len, at(s), at(e), link(s - 1) + link_or_end(e) - link_to(s - 1, e + 1), d(at(s), at(e))};
   }
+
+  /// Whether moving the stretch anywhere could beat `best`: its two new
+  /// links with the one they replace form a detour round the stretch's
+  /// ends (the triangle inequality), so no insertion adds less than -span.
+  static bool can_gain(const Stretch& st, const TourMove& best) { return -st.span - st.removed < best.delta; }
 
   /// The stretch moved to after position k (outside it), either way round,
   /// each kept when it beats `best`.
@@ -355,7 +361,7 @@ class WalkPolisher {
     const bool has_next = k + 1 < n_;
     // The cities at k and k + 1 lie outside the stretch, so each link to it
     // is a step at least: a move that cannot beat `best` is not looked at.
-    if ((has_next ? 2 - link(k) : 1) - st.removed >= best.delta) return;
+    if (std::max(has_next ? 2 - link(k) : 1, -st.span) - st.removed >= best.delta) return;
     const int u = at(k);
     const int v = has_next ? at(k + 1) : -1;
     const int kept = has_next ? -link(k) : 0;
@@ -395,13 +401,17 @@ class WalkPolisher {
       // The stretch after the link, and the one before it, moved elsewhere.
       if (i + len < n_) {
         const Stretch after_link = stretch(i + 1, len);
-        for (int m = 0; m < kNearest && near(b)[m] >= 0; ++m) shifts_next_to(best, after_link, near(b)[m]);
-        for (int m = 0; m < kNearest && near(at(i + len))[m] >= 0; ++m)
-          shifts_next_to(best, after_link, near(at(i + len))[m]);
+        if (can_gain(after_link, best)) {
+          for (int m = 0; m < kNearest && near(b)[m] >= 0; ++m) shifts_next_to(best, after_link, near(b)[m]);
+          for (int m = 0; m < kNearest && near(at(i + len))[m] >= 0; ++m)
+            shifts_next_to(best, after_link, near(at(i + len))[m]);
+        }
       }
       if (i - len + 1 >= 1) {
         const Stretch before_link = stretch(i - len + 1, len);
-        for (int m = 0; m < kNearest && near(a)[m] >= 0; ++m) shifts_next_to(best, before_link, near(a)[m]);
+        if (can_gain(before_link, best)) {
+          for (int m = 0; m < kNearest && near(a)[m] >= 0; ++m) shifts_next_to(best, before_link, near(a)[m]);
+        }
       }
       // A stretch near a moved into the gap.
       for (int m = 0; m < kNearest && near(a)[m] >= 0; ++m) {
