@@ -39,7 +39,20 @@ LocalArea crop(const Grid& grid, const std::vector<int>& cells, int start, int p
   std::sort(local.begin(), local.end());
   const Cell s = grid.cell(start);
   const int local_start = (s.row - row0) * cols + (s.col - col0);
-  return LocalArea{Grid(rows, cols, std::move(blocked)), row0, col0, std::move(local), local_start};
+  std::vector<std::uint8_t> around(static_cast<std::size_t>(rows * cols), 0);
+  auto in_area = [&](int j) { return !blocked[static_cast<std::size_t>(j)]; };
+  for (int j : local) {
+    const int row = j / cols;
+    const int col = j - row * cols;
+    const bool up = row > 0 && in_area(j - cols);
+    const bool right = col + 1 < cols && in_area(j + 1);
+    const bool down = row + 1 < rows && in_area(j + cols);
+    const bool left = col > 0 && in_area(j - 1);
+    around[static_cast<std::size_t>(j)] =
+        static_cast<std::uint8_t>((up ? 1U : 0U) | (right ? 2U : 0U) | (down ? 4U : 0U) | (left ? 8U : 0U));
+  }
+  return LocalArea{
+      Grid(rows, cols, std::move(blocked)), row0, col0, std::move(local), local_start, std::move(around)};
 }
 
 namespace {
@@ -117,7 +130,7 @@ class RotationWalk {
 
   int unvisited_degree(int c) const {
     std::array<int, 4> next{};
-    const int n = area_.grid.free_neighbours(c, next);
+    const int n = area_.neighbours(c, next);
     int d = 0;
     for (int k = 0; k < n; ++k) d += unvisited(next[static_cast<std::size_t>(k)]) ? 1 : 0;
     return d;
@@ -129,7 +142,7 @@ class RotationWalk {
     const int current = path_.back();
     const int previous = path_.size() >= 2 ? path_[path_.size() - 2] : -1;
     std::array<int, 4> next{};
-    const int n = area_.grid.free_neighbours(current, next);
+    const int n = area_.neighbours(current, next);
     int best = -1;
     double best_score = 1e9;
     for (int k = 0; k < n; ++k) {
@@ -167,7 +180,7 @@ class RotationWalk {
     for (int t = 0; t < kRotationTries; ++t) {
       const int end = path_.back();
       std::array<int, 4> next{};
-      const int n = area_.grid.free_neighbours(end, next);
+      const int n = area_.neighbours(end, next);
       std::array<int, 4> pivots{};
       int count = 0;
       for (int k = 0; k < n; ++k) {
@@ -212,7 +225,7 @@ class RotationWalk {
         std::reverse(hop.begin(), hop.end());
         return hop;
       }
-      const int n = area_.grid.free_neighbours(i, next);
+      const int n = area_.neighbours(i, next);
       for (int k = 0; k < n; ++k) {
         const int j = next[static_cast<std::size_t>(k)];
         if (stamp_[static_cast<std::size_t>(j)] != epoch_) {

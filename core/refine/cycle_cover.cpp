@@ -44,47 +44,19 @@ class CycleCover {
  private:
   std::size_t at(int i) const { return static_cast<std::size_t>(i); }
 
-  /// Each cell's neighbours in the area and each 2x2 window's cells are
-  /// looked at many times a run (blocks, joins, walks): both are worked out
-  /// once, as bits.
+  /// Every 2x2 window is looked at for blocks and for each join it could
+  /// make, several times a run: whether its four cells are all in the
+  /// area is worked out once. Its top-left cell has its right and lower
+  /// neighbours in the area, and the cell to the right its lower one.
   void survey() {
-    const int rows = grid_.rows();
-    const int cols = grid_.cols();
-    std::vector<char> in_area(static_cast<std::size_t>(grid_.size()), 0);
-    for (int c : area_.cells) in_area[at(c)] = 1;
     whole_window_.assign(static_cast<std::size_t>(grid_.size()), 0);
-    for (int r = 0; r + 1 < rows; ++r) {
-      for (int w = r * cols; w < r * cols + cols - 1; ++w) {
-        whole_window_[at(w)] =
-            static_cast<char>(in_area[at(w)] != 0 && in_area[at(w + 1)] != 0 && in_area[at(w + cols)] != 0 &&
-                              in_area[at(w + cols + 1)] != 0);
-      }
-    }
-    around_.assign(static_cast<std::size_t>(grid_.size()), 0);
-    for (int c : area_.cells) {
-      const int row = c / cols;
-      const int col = c - row * cols;
-      // In kSteps order, as Grid::free_neighbours gives them.
-      const bool up = row > 0 && in_area[at(c - cols)] != 0;
-      const bool right = col + 1 < cols && in_area[at(c + 1)] != 0;
-      const bool down = row + 1 < rows && in_area[at(c + cols)] != 0;
-      const bool left = col > 0 && in_area[at(c - 1)] != 0;
-      around_[at(c)] =
-          static_cast<std::uint8_t>((up ? 1U : 0U) | (right ? 2U : 0U) | (down ? 4U : 0U) | (left ? 8U : 0U));
+    for (int w = 0; w + 1 < grid_.size(); ++w) {
+      whole_window_[at(w)] =
+          static_cast<char>((area_.around[at(w)] & 6U) == 6U && (area_.around[at(w + 1)] & 4U) != 0);
     }
   }
 
-  /// The neighbours of area cell i in the area, as Grid::free_neighbours.
-  int neighbours(int i, std::array<int, 4>& out) const {
-    const unsigned mask = around_[at(i)];
-    const int cols = grid_.cols();
-    std::size_t n = 0;
-    if ((mask & 1U) != 0) out[n++] = i - cols;
-    if ((mask & 2U) != 0) out[n++] = i + 1;
-    if ((mask & 4U) != 0) out[n++] = i + cols;
-    if ((mask & 8U) != 0) out[n++] = i - 1;
-    return static_cast<int>(n);
-  }
+  int neighbours(int i, std::array<int, 4>& out) const { return area_.neighbours(i, out); }
 
   int find(int c) {
     while (root_[at(c)] != c) c = root_[at(c)] = root_[at(root_[at(c)])];
@@ -441,8 +413,6 @@ class CycleCover {
   std::vector<int> mate_;  ///< domino partner of each loose cell, -1 when single
   std::vector<int> seen_;
   std::vector<char> whole_window_;  ///< per window (its top-left cell), all four cells in the area
-  std::vector<std::uint8_t>
-      around_;  ///< per cell, bits of its neighbours in the area (up, right, down, left)
   int search_epoch_ = 0;
 };
 
