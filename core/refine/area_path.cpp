@@ -279,6 +279,16 @@ std::vector<int> to_local(const LocalArea& area, const CoveragePath& path) {
   return out;
 }
 
+/// cost_of() of the walk once converted to grid cells: a translation keeps
+/// every step and so every turn.
+PathCost local_cost(const std::vector<int>& walk, double turn_cost, double speed) {
+  PathCost cost;
+  cost.length = static_cast<int>(walk.size());
+  for (std::size_t k = 2; k < walk.size(); ++k) cost.turns += turn_at(walk[k - 2], walk[k - 1], walk[k]);
+  cost.time = (cost.length + turn_cost * cost.turns) / speed;
+  return cost;
+}
+
 CoveragePath to_global(const LocalArea& area, const std::vector<int>& local) {
   CoveragePath path;
   path.cells.reserve(local.size());
@@ -395,13 +405,13 @@ CoveragePath plan_area_path(const Grid& grid, const std::vector<int>& cells, int
   CoveragePath best;
   PathCost best_cost;
   PathVariant best_variant;
+  // Weighed on local indices: only the winner is converted to grid cells.
   auto offer = [&](const LocalArea& area, std::vector<int> local, const PathVariant& variant, int way) {
     cut_revisits(local, area.grid.size());
-    CoveragePath path = to_global(area, local);
-    const PathCost cost = cost_of(path, turn_cost, speed);
+    const PathCost cost = local_cost(local, turn_cost, speed);
     if (weighed != nullptr) weighed->push_back({cost, variant, way});
     if (best.cells.empty() || better_within(cost, best_cost, effort.turns_within)) {
-      best = std::move(path);
+      best = to_global(area, local);
       best_cost = cost;
       best_variant = variant;
     }
