@@ -194,8 +194,14 @@ class WalkPolisher {
   /// can, so the joins add few turns.
   std::vector<int> walk() const {
     std::vector<int> out{cell(order_[0])};
+    out.reserve(static_cast<std::size_t>(length()));
     for (int k = 1; k < n_; ++k) {
       const int target = order_[static_cast<std::size_t>(k)];
+      // A link of one step has one way (most links are such).
+      if (link(k - 1) == 1) {
+        out.push_back(cell(target));
+        continue;
+      }
       while (city_of_[static_cast<std::size_t>(out.back())] != target)
         out.push_back(step_towards(out, target));
     }
