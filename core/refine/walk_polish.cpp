@@ -377,6 +377,18 @@ class WalkPolisher {
     if (backward < best.delta) best = TourMove{TourMove::Kind::kShift, backward, st.s, k, st.len, true};
   }
 
+  /// Positions s..s+len-1 moved into the gap after position i (outside
+  /// them). Before the stretch is measured: the two links into the gap are
+  /// a step each at least, and taking the stretch out saves at most its own
+  /// two links less the one step that closes the tour again.
+  void try_into_gap(TourMove& best, int i, int s, int len) const {
+    const int e = s + len - 1;
+    if (s < 1 || e >= n_ || (s <= i + 1 && e >= i)) return;
+    const int most_removed = link(s - 1) + link_or_end(e) - (e + 1 < n_ ? 1 : 0);
+    if (2 - link(i) - most_removed >= best.delta) return;
+    try_shifts(best, stretch(s, len), i);
+  }
+
   void shifts_next_to(TourMove& best, const Stretch& st, int city) const {
     const int k = position(city);
     for (const int after : {k, k - 1}) {
@@ -419,15 +431,12 @@ class WalkPolisher {
           for (int m = 0; m < kNearest && near(a)[m] >= 0; ++m) shifts_next_to(best, before_link, near(a)[m]);
         }
       }
-      // A stretch near a moved into the gap.
+      // A stretch near a moved into the gap: from the near city on, or up
+      // to it (one and the same stretch when it is one city long).
       for (int m = 0; m < kNearest && near(a)[m] >= 0; ++m) {
         const int j = position(near(a)[m]);
-        for (const int s : {j, j - len + 1}) {
-          if (s < 1 || s + len - 1 >= n_ || (i >= s && i <= s + len - 1) ||
-              (i + 1 >= s && i + 1 <= s + len - 1))
-            continue;
-          try_shifts(best, stretch(s, len), i);
-        }
+        try_into_gap(best, i, j, len);
+        if (len > 1) try_into_gap(best, i, j - len + 1, len);
       }
     }
     return best;
