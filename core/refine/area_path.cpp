@@ -66,23 +66,23 @@ namespace {
 void cut_revisits(std::vector<int>& path, int cell_count) {
   std::vector<int> visits(static_cast<std::size_t>(cell_count), 0);
   for (int c : path) ++visits[static_cast<std::size_t>(c)];
-  std::vector<int> kept;
-  kept.reserve(path.size());
-  for (int c : path) {
-    kept.push_back(c);
-    while (kept.size() >= 3 && kept[kept.size() - 1] == kept[kept.size() - 3] &&
-           visits[static_cast<std::size_t>(kept[kept.size() - 2])] > 1) {
-      --visits[static_cast<std::size_t>(kept.back())];
-      kept.pop_back();
-      --visits[static_cast<std::size_t>(kept.back())];
-      kept.pop_back();
+  // The kept visits are compacted to the front of the path itself: there
+  // are never more of them than visits read.
+  std::size_t kept = 0;
+  auto count_of = [&](std::size_t k) -> int& { return visits[static_cast<std::size_t>(path[k])]; };
+  for (std::size_t read = 0; read < path.size(); ++read) {
+    path[kept++] = path[read];
+    while (kept >= 3 && path[kept - 1] == path[kept - 3] && count_of(kept - 2) > 1) {
+      --count_of(kept - 1);
+      --count_of(kept - 2);
+      kept -= 2;
     }
   }
-  while (kept.size() > 1 && visits[static_cast<std::size_t>(kept.back())] > 1) {
-    --visits[static_cast<std::size_t>(kept.back())];
-    kept.pop_back();
+  while (kept > 1 && count_of(kept - 1) > 1) {
+    --count_of(kept - 1);
+    --kept;
   }
-  path = std::move(kept);
+  path.resize(kept);
 }
 
 /// A Hamiltonian-path heuristic on the cell graph (Posa's rotation and
