@@ -190,5 +190,32 @@ TEST(RepairWalk, InsertsCellsTheOldWalkNeverSaw) {
   expect_covering_walk(area, repaired, "from the start alone");
 }
 
+// The planners read a cell's neighbours from the bits crop records; they
+// must be the local grid's free neighbours, in the same order, whatever the
+// padding and the order the cells come in.
+TEST(Crop, RecordsEachCellsNeighboursAsTheGridGivesThem) {
+  for (std::uint64_t seed = 1; seed <= 12; ++seed) {
+    std::mt19937_64 rng(seed);
+    const int rows = 5 + static_cast<int>(seed % 9);
+    const int cols = 4 + static_cast<int>(seed % 7);
+    std::vector<bool> obstacle(static_cast<std::size_t>(rows * cols));
+    for (std::size_t i = 0; i < obstacle.size(); ++i) obstacle[i] = rng() % 100 < 30;
+    const Grid grid(rows, cols, obstacle);
+    std::vector<int> cells = testing_support::largest_free_region(grid);
+    const int start = cells.front();
+    std::shuffle(cells.begin(), cells.end(), rng);
+    const LocalArea area =
+        crop(grid, cells, start, static_cast<int>(seed % 2), static_cast<int>(seed / 2 % 2));
+    EXPECT_TRUE(std::is_sorted(area.cells.begin(), area.cells.end())) << "seed " << seed;
+    std::array<int, 4> expected{};
+    std::array<int, 4> got{};
+    for (int c : area.cells) {
+      const int n = area.grid.free_neighbours(c, expected);
+      ASSERT_EQ(area.neighbours(c, got), n) << "seed " << seed << ", cell " << c;
+      for (std::size_t k = 0; k < static_cast<std::size_t>(n); ++k) EXPECT_EQ(got[k], expected[k]);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace gridsweep
