@@ -7,6 +7,7 @@
 #include <optional>
 #include <random>
 #include <tuple>
+#include <unordered_map>
 #include <utility>
 
 #include "core/partition/balanced_voronoi.hpp"
@@ -113,6 +114,74 @@ struct State {
 struct Start {
   State state;
   int parity = -1;
+};
+
+/// plan_area_path's answers by their inputs, for one refine call. A plan is
+/// a function of the robot, its cells and the effort alone, and the search
+/// proposes many a hand-over again after other moves changed nothing
+/// around it (28 % of the calls on paper-a-1 and 44 % on paper-b-1 repeated
+/// an earlier one). Holds at most kMaxCells cells of sub-areas in all, and
+/// starts afresh when full, which keeps it cheap and changes no answer.
+class PlanMemo {
+ public:
+  struct Answer {
+    CoveragePath path;
+    PathVariant chosen;
+  };
+
+  const Answer* find(int robot, const std::vector<int>& cells, const PathEffort& effort) const {
+    const auto it = answers_.find(hash(robot, cells, effort));
+    if (it == answers_.end()) return nullptr;
+    for (const Entry& entry : it->second) {
+      if (entry.robot == robot && same(entry.effort, effort) && entry.cells == cells) return &entry.answer;
+    }
+    return nullptr;
+  }
+
+  void store(int robot, const std::vector<int>& cells, const PathEffort& effort, Answer answer) {
+    if (held_ + cells.size() > kMaxCells) {
+      answers_.clear();
+      held_ = 0;
+    }
+    held_ += cells.size();
+    answers_[hash(robot, cells, effort)].push_back({robot, effort, cells, std::move(answer)});
+  }
+
+ private:
+  static constexpr std::size_t kMaxCells = std::size_t{1} << 20;
+
+  struct Entry {
+    int robot;
+    PathEffort effort;
+    std::vector<int> cells;
+    Answer answer;
+  };
+
+  static bool same(const PathEffort& a, const PathEffort& b) {
+    return a.variant.parity == b.variant.parity && a.variant.rows_first == b.variant.rows_first &&
+           a.variant.kind == b.variant.kind && a.walks == b.walks && a.turns_within == b.turns_within &&
+           a.polish_kicks == b.polish_kicks && a.polish_seed == b.polish_seed;
+  }
+
+  static std::uint64_t hash(int robot, const std::vector<int>& cells, const PathEffort& effort) {
+    // FNV-1a over the cells, then the few fields of the effort that vary.
+    std::uint64_t h = 1469598103934665603ULL;
+    auto mix = [&h](std::uint64_t v) {
+      h ^= v;
+      h *= 1099511628211ULL;
+    };
+    for (int c : cells) mix(static_cast<std::uint64_t>(c));
+    // Offsets keep the -1s ("either") apart from the 0s.
+    mix(static_cast<std::uint64_t>(robot));
+    mix(static_cast<std::uint64_t>(effort.variant.parity) + 2);
+    mix(static_cast<std::uint64_t>(effort.variant.rows_first) + 2);
+    mix(static_cast<std::uint64_t>(effort.variant.kind));
+    mix(static_cast<std::uint64_t>(effort.polish_kicks) + 2);
+    return h;
+  }
+
+  std::unordered_map<std::uint64_t, std::vector<Entry>> answers_;
+  std::size_t held_ = 0;
 };
 
 class Refiner {
@@ -247,14 +316,28 @@ class Refiner {
   /// On polished paths (the balancing round after the polish) the path
   /// is instead repaired from `before`, the robot's path until the move.
   CoveragePath plan_path(int r, const std::vector<int>& cells, const PathVariant& variant,
-                         const CoveragePath& before) const {
+                         const CoveragePath& before) {
     if (move_polish_kicks_ >= 0) {
       CoveragePath repaired = refine_detail::repaired_area_path(
           grid_, cells, problem_.start_index(r), before, PolishEffort{move_polish_kicks_, polish_seed(r), 0});
       if (!repaired.cells.empty()) return repaired;
     }
-    return plan_area_path(grid_, cells, problem_.start_index(r), options_.turn_cost, speed(r),
-                          PathEffort{variant, false});
+    return planned(r, cells, PathEffort{variant, false}, nullptr);
+  }
+
+  /// plan_area_path for robot r, answered from the memo when it was asked
+  /// the same before. `chosen` receives the variant that won, as there.
+  CoveragePath planned(int r, const std::vector<int>& cells, const PathEffort& effort, PathVariant* chosen) {
+    if (const PlanMemo::Answer* known = memo_.find(r, cells, effort)) {
+      if (chosen != nullptr) *chosen = known->chosen;
+      return known->path;
+    }
+    PlanMemo::Answer answer;
+    answer.path = plan_area_path(grid_, cells, problem_.start_index(r), options_.turn_cost, speed(r), effort,
+                                 &answer.chosen);
+    if (chosen != nullptr) *chosen = answer.chosen;
+    memo_.store(r, cells, effort, answer);
+    return std::move(answer.path);
   }
 
   /// Each sub-area as it is, with the best path found at this effort;
@@ -278,8 +361,11 @@ class Refiner {
   void replan(State& s, int r, const PathEffort& effort, std::vector<PathChoice>* weighed = nullptr) {
     ++stats_.iterations;
     const auto i = static_cast<std::size_t>(r);
-    CoveragePath path = plan_area_path(grid_, s.cells[i], problem_.start_index(r), options_.turn_cost,
-                                       speed(r), effort, &s.variant[i], weighed);
+    // Candidates to remember are planned afresh: the memo keeps answers only.
+    CoveragePath path = weighed != nullptr
+                            ? plan_area_path(grid_, s.cells[i], problem_.start_index(r), options_.turn_cost,
+                                             speed(r), effort, &s.variant[i], weighed)
+                            : planned(r, s.cells[i], effort, &s.variant[i]);
     const PathCost cost = cost_of(path, options_.turn_cost, speed(r));
     if (better_within(cost, s.cost[i], effort.turns_within)) {
       s.paths[i] = std::move(path);
@@ -468,9 +554,9 @@ class Refiner {
     }
     for (int r = 0; r < robots(); ++r) {
       ++stats_.iterations;
-      s.paths[static_cast<std::size_t>(r)] = plan_area_path(
-          grid_, s.cells[static_cast<std::size_t>(r)], problem_.start_index(r), options_.turn_cost, speed(r),
-          PathEffort{{parity, -1, PathVariant::Kind::kAny}, true}, &s.variant[static_cast<std::size_t>(r)]);
+      s.paths[static_cast<std::size_t>(r)] = planned(r, s.cells[static_cast<std::size_t>(r)],
+                                                     PathEffort{{parity, -1, PathVariant::Kind::kAny}, true},
+                                                     &s.variant[static_cast<std::size_t>(r)]);
       s.cost[static_cast<std::size_t>(r)] =
           cost_of(s.paths[static_cast<std::size_t>(r)], options_.turn_cost, speed(r));
     }
@@ -877,6 +963,7 @@ class Refiner {
   /// they were planned for.
   std::vector<std::vector<PathChoice>> weighed_;
   std::vector<std::vector<int>> weighed_cells_;
+  PlanMemo memo_;
   RefineStats stats_;
 };
 
