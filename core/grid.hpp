@@ -42,6 +42,10 @@ class Grid {
   int index(Cell c) const { return c.row * cols_ + c.col; }
   Cell cell(int i) const { return {i / cols_, i % cols_}; }
 
+  /// Bit k set when the neighbour kSteps[k] of cell index i is on the grid
+  /// and free (whether i itself is free or not).
+  std::uint8_t free_mask(int i) const { return free_mask_[static_cast<std::size_t>(i)]; }
+
   /// Free 4-neighbours of cell index i, in kSteps order; returns how many.
   /// Inline and read off a mask made once: it is the innermost step of
   /// every search, and a division and four bit reads per call showed.

@@ -28,34 +28,19 @@ LocalArea crop(const Grid& grid, const std::vector<int>& cells, int start, int p
   const int rows = max_row - row0 + 1;
   const int cols = max_col - col0 + 1;
   std::vector<bool> blocked(static_cast<std::size_t>(rows * cols), true);
-  std::vector<char> inside(static_cast<std::size_t>(rows * cols), 0);
   std::vector<int> local;
   local.reserve(cells.size());
   for (int i : cells) {
     const Cell c = grid.cell(i);
     const int j = (c.row - row0) * cols + (c.col - col0);
     blocked[static_cast<std::size_t>(j)] = false;
-    inside[static_cast<std::size_t>(j)] = 1;
     local.push_back(j);
   }
   // Callers mostly pass the cells ascending, which keeps them ascending here.
   if (!std::is_sorted(local.begin(), local.end())) std::sort(local.begin(), local.end());
   const Cell s = grid.cell(start);
   const int local_start = (s.row - row0) * cols + (s.col - col0);
-  std::vector<std::uint8_t> around(static_cast<std::size_t>(rows * cols), 0);
-  auto in_area = [&](int j) { return inside[static_cast<std::size_t>(j)] != 0; };
-  for (int j : local) {
-    const int row = j / cols;
-    const int col = j - row * cols;
-    const bool up = row > 0 && in_area(j - cols);
-    const bool right = col + 1 < cols && in_area(j + 1);
-    const bool down = row + 1 < rows && in_area(j + cols);
-    const bool left = col > 0 && in_area(j - 1);
-    around[static_cast<std::size_t>(j)] =
-        static_cast<std::uint8_t>((up ? 1U : 0U) | (right ? 2U : 0U) | (down ? 4U : 0U) | (left ? 8U : 0U));
-  }
-  return LocalArea{
-      Grid(rows, cols, std::move(blocked)), row0, col0, std::move(local), local_start, std::move(around)};
+  return LocalArea{Grid(rows, cols, std::move(blocked)), row0, col0, std::move(local), local_start};
 }
 
 namespace {

@@ -51,8 +51,8 @@ class CycleCover {
   void survey() {
     whole_window_.assign(static_cast<std::size_t>(grid_.size()), 0);
     for (int w = 0; w + 1 < grid_.size(); ++w) {
-      whole_window_[at(w)] =
-          static_cast<char>((area_.around[at(w)] & 6U) == 6U && (area_.around[at(w + 1)] & 4U) != 0);
+      whole_window_[at(w)] = static_cast<char>(grid_.is_free(w) && (grid_.free_mask(w) & 6U) == 6U &&
+                                               (grid_.free_mask(w + 1) & 4U) != 0);
     }
   }
 

@@ -1,7 +1,6 @@
 #pragma once
 
 #include <array>
-#include <cstdint>
 #include <vector>
 
 #include "core/grid.hpp"
@@ -17,25 +16,12 @@ struct LocalArea {
   int col0 = 0;
   std::vector<int> cells;  ///< local indices, ascending
   int start = 0;           ///< local index
-  /// Per local index, which neighbours lie in the area (bits 1, 2, 4, 8 in
-  /// kSteps order): every planner asks for a cell's neighbours at each
-  /// step, and a byte is cheaper to read than the grid's bit vector.
-  std::vector<std::uint8_t> around;
 
   Cell to_global(Cell local) const { return {local.row + row0, local.col + col0}; }
 
-  /// The neighbours of area cell i in the area, as Grid::free_neighbours
-  /// gives them.
-  int neighbours(int i, std::array<int, 4>& out) const {
-    const unsigned bits = around[static_cast<std::size_t>(i)];
-    const int cols = grid.cols();
-    std::size_t n = 0;
-    if ((bits & 1U) != 0) out[n++] = i - cols;
-    if ((bits & 2U) != 0) out[n++] = i + 1;
-    if ((bits & 4U) != 0) out[n++] = i + cols;
-    if ((bits & 8U) != 0) out[n++] = i - 1;
-    return static_cast<int>(n);
-  }
+  /// The neighbours of cell i in the area: the local grid's free cells are
+  /// the area's.
+  int neighbours(int i, std::array<int, 4>& out) const { return grid.free_neighbours(i, out); }
 };
 
 LocalArea crop(const Grid& grid, const std::vector<int>& cells, int start, int pad_row, int pad_col);

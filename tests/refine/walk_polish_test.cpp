@@ -190,10 +190,10 @@ TEST(RepairWalk, InsertsCellsTheOldWalkNeverSaw) {
   expect_covering_walk(area, repaired, "from the start alone");
 }
 
-// The planners read a cell's neighbours from the bits crop records; they
-// must be the local grid's free neighbours, in the same order, whatever the
-// padding and the order the cells come in.
-TEST(Crop, RecordsEachCellsNeighboursAsTheGridGivesThem) {
+// Crop keeps the area as the local grid's free cells, listed ascending and
+// with the start in place, whatever the padding and the order the cells
+// come in (it sorts only when they are not ascending already).
+TEST(Crop, KeepsTheAreaAsTheLocalGridsFreeCellsAscending) {
   for (std::uint64_t seed = 1; seed <= 12; ++seed) {
     std::mt19937_64 rng(seed);
     const int rows = 5 + static_cast<int>(seed % 9);
@@ -207,13 +207,9 @@ TEST(Crop, RecordsEachCellsNeighboursAsTheGridGivesThem) {
     const LocalArea area =
         crop(grid, cells, start, static_cast<int>(seed % 2), static_cast<int>(seed / 2 % 2));
     EXPECT_TRUE(std::is_sorted(area.cells.begin(), area.cells.end())) << "seed " << seed;
-    std::array<int, 4> expected{};
-    std::array<int, 4> got{};
-    for (int c : area.cells) {
-      const int n = area.grid.free_neighbours(c, expected);
-      ASSERT_EQ(area.neighbours(c, got), n) << "seed " << seed << ", cell " << c;
-      for (std::size_t k = 0; k < static_cast<std::size_t>(n); ++k) EXPECT_EQ(got[k], expected[k]);
-    }
+    EXPECT_EQ(static_cast<int>(area.cells.size()), area.grid.free_count()) << "seed " << seed;
+    for (int c : area.cells) EXPECT_TRUE(area.grid.is_free(c)) << "seed " << seed << ", cell " << c;
+    EXPECT_EQ(area.to_global(area.grid.cell(area.start)), grid.cell(start)) << "seed " << seed;
   }
 }
 
