@@ -4,8 +4,8 @@
 #include <array>
 #include <deque>
 #include <limits>
+#include <stdexcept>
 
-#include "core/coverage/istc.hpp"
 #include "core/metrics.hpp"
 #include "core/refine/local_area.hpp"
 
@@ -238,24 +238,6 @@ class RotationWalk {
   std::size_t left_ = 0;
 };
 
-struct WalkVariant {
-  const char* name;
-  double straight_bonus;
-  std::uint64_t seed;
-};
-/// Plain Warnsdorff, and two that favour straight runs: the first finds
-/// the fewest dead ends, the others the fewest turns.
-constexpr WalkVariant kWalkVariants[] = {
-    {"walk-plain", 0.0, 1}, {"walk-straight", 0.5, 2}, {"walk-runs", 1.5, 3}};
-
-std::vector<int> istc_local(const LocalArea& area) {
-  const CoveragePath path = plan_istc(area.grid, SubArea{area.cells, area.start}, IstcParams{}, Deadline{});
-  std::vector<int> out;
-  out.reserve(path.cells.size());
-  for (const Cell c : path.cells) out.push_back(area.grid.index(c));
-  return out;
-}
-
 /// The path's cells that lie in the area, as local indices, in order.
 std::vector<int> to_local(const LocalArea& area, const CoveragePath& path) {
   std::vector<int> out;
@@ -311,37 +293,6 @@ bool better_within(const PathCost& a, const PathCost& b, double turns_within) {
     if (a_fits && a.turns != b.turns) return a.turns < b.turns;
   }
   return better(a, b);
-}
-
-std::vector<NamedPath> candidate_paths(const Grid& grid, const std::vector<int>& cells, int start) {
-  std::vector<NamedPath> out;
-  static const char* const kIstcNames[4] = {"istc-00", "istc-01", "istc-10", "istc-11"};
-  static const char* const kCycleNames[4] = {"cycles-00", "cycles-01", "cycles-10", "cycles-11"};
-  for (int pad_row : {0, 1}) {
-    for (int pad_col : {0, 1}) {
-      const LocalArea area = crop(grid, cells, start, pad_row, pad_col);
-      std::vector<int> local = istc_local(area);
-      cut_revisits(local, area.grid.size());
-      out.push_back({kIstcNames[pad_row * 2 + pad_col], to_global(area, local)});
-      CoveragePath best_cycles;
-      for (bool rows_first : {true, false}) {
-        for (std::vector<int>& walk : cycle_cover_walks(area, rows_first, false)) {
-          cut_revisits(walk, area.grid.size());
-          if (best_cycles.cells.empty() || walk.size() < best_cycles.cells.size())
-            best_cycles = to_global(area, walk);
-        }
-      }
-      out.push_back({kCycleNames[pad_row * 2 + pad_col], std::move(best_cycles)});
-      if (pad_row == 0 && pad_col == 0) {
-        for (const WalkVariant& v : kWalkVariants) {
-          local = RotationWalk(area, v.straight_bonus, v.seed).run();
-          cut_revisits(local, area.grid.size());
-          out.push_back({v.name, to_global(area, local)});
-        }
-      }
-    }
-  }
-  return out;
 }
 
 namespace {

@@ -22,13 +22,6 @@ PathCost cost_of(const CoveragePath& path, double turn_cost, double speed);
 /// then is shorter.
 bool better(const PathCost& a, const PathCost& b);
 
-/// Every candidate plan_area_path weighs, named, for benchmarks.
-struct NamedPath {
-  const char* name;
-  CoveragePath path;
-};
-std::vector<NamedPath> candidate_paths(const Grid& grid, const std::vector<int>& cells, int start);
-
 /// One way of planning: the block alignment (2 * row parity + column
 /// parity of the blocks' top-left cells), whether cycles join along rows
 /// first (1) or columns first (0), and the planner; -1 leaves either open.
