@@ -249,14 +249,14 @@ std::vector<int> to_local(const LocalArea& area, const CoveragePath& path) {
   return out;
 }
 
-/// cost_of() of the walk once converted to grid cells: a translation keeps
-/// every step and so every turn.
+/// What a path of `length` cells and `turns` turns costs a robot.
+PathCost cost_from(int length, int turns, double turn_cost, double speed) {
+  return {length, turns, (length + turn_cost * turns) / speed};
+}
+
+/// cost_of() of the walk once converted to grid cells, without converting it.
 PathCost local_cost(const std::vector<int>& walk, double turn_cost, double speed) {
-  PathCost cost;
-  cost.length = static_cast<int>(walk.size());
-  for (std::size_t k = 2; k < walk.size(); ++k) cost.turns += turn_at(walk[k - 2], walk[k - 1], walk[k]);
-  cost.time = (cost.length + turn_cost * cost.turns) / speed;
-  return cost;
+  return cost_from(static_cast<int>(walk.size()), walk_turns(walk), turn_cost, speed);
 }
 
 CoveragePath to_global(const LocalArea& area, const std::vector<int>& local) {
@@ -269,11 +269,7 @@ CoveragePath to_global(const LocalArea& area, const std::vector<int>& local) {
 }  // namespace
 
 PathCost cost_of(const CoveragePath& path, double turn_cost, double speed) {
-  PathCost cost;
-  cost.length = static_cast<int>(path.cells.size());
-  cost.turns = count_turns(path);
-  cost.time = (cost.length + turn_cost * cost.turns) / speed;
-  return cost;
+  return cost_from(static_cast<int>(path.cells.size()), count_turns(path), turn_cost, speed);
 }
 
 bool better(const PathCost& a, const PathCost& b) {

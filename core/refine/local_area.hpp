@@ -35,6 +35,14 @@ inline int turn_at(int p, int c, int n) {
   return in == -out ? 2 : 1;
 }
 
+/// Turns of a whole walk of local indices (a translation of a path keeps
+/// every step, so they are the grid path's turns too).
+inline int walk_turns(const std::vector<int>& walk) {
+  int count = 0;
+  for (std::size_t k = 2; k < walk.size(); ++k) count += turn_at(walk[k - 2], walk[k - 1], walk[k]);
+  return count;
+}
+
 /// Covering walks (local indices, from area.start) built by merging cycles:
 /// the 2x2 blocks aligned to even local rows and columns and a greedy
 /// matching of the cells left into dominoes are each a cycle; two cycles

@@ -183,12 +183,7 @@ class WalkPolisher {
 
   int length() const { return cost_ + 1; }
 
-  int turns() const {
-    const std::vector<int> w = walk();
-    int count = 0;
-    for (std::size_t k = 2; k < w.size(); ++k) count += turn_at(w[k - 2], w[k - 1], w[k]);
-    return count;
-  }
+  int turns() const { return walk_turns(walk()); }
 
   /// The order joined by shortest paths, each going straight on where it
   /// can, so the joins add few turns.
