@@ -118,7 +118,7 @@ class RotationWalk {
 
   int unvisited_degree(int c) const {
     std::array<int, 4> next{};
-    const int n = area_.neighbours(c, next);
+    const int n = area_.grid.free_neighbours(c, next);
     int d = 0;
     for (int k = 0; k < n; ++k) d += unvisited(next[static_cast<std::size_t>(k)]) ? 1 : 0;
     return d;
@@ -130,7 +130,7 @@ class RotationWalk {
     const int current = path_.back();
     const int previous = path_.size() >= 2 ? path_[path_.size() - 2] : -1;
     std::array<int, 4> next{};
-    const int n = area_.neighbours(current, next);
+    const int n = area_.grid.free_neighbours(current, next);
     int best = -1;
     double best_score = 1e9;
     for (int k = 0; k < n; ++k) {
@@ -168,7 +168,7 @@ class RotationWalk {
     for (int t = 0; t < kRotationTries; ++t) {
       const int end = path_.back();
       std::array<int, 4> next{};
-      const int n = area_.neighbours(end, next);
+      const int n = area_.grid.free_neighbours(end, next);
       std::array<int, 4> pivots{};
       int count = 0;
       for (int k = 0; k < n; ++k) {
@@ -213,7 +213,7 @@ class RotationWalk {
         std::reverse(hop.begin(), hop.end());
         return hop;
       }
-      const int n = area_.neighbours(i, next);
+      const int n = area_.grid.free_neighbours(i, next);
       for (int k = 0; k < n; ++k) {
         const int j = next[static_cast<std::size_t>(k)];
         if (stamp_[static_cast<std::size_t>(j)] != epoch_) {

@@ -56,8 +56,6 @@ class CycleCover {
     }
   }
 
-  int neighbours(int i, std::array<int, 4>& out) const { return area_.neighbours(i, out); }
-
   int find(int c) {
     while (root_[at(c)] != c) c = root_[at(c)] = root_[at(root_[at(c)])];
     return c;
@@ -89,7 +87,7 @@ class CycleCover {
 
   int free_loose_neighbours(int c) const {
     std::array<int, 4> next{};
-    const int n = neighbours(c, next);
+    const int n = grid_.free_neighbours(c, next);
     int d = 0;
     for (int k = 0; k < n; ++k) d += succ_[at(next[static_cast<std::size_t>(k)])] < 0 ? 1 : 0;
     return d;
@@ -117,7 +115,7 @@ class CycleCover {
       const int x = loose[k];
       if (mate_[at(x)] >= 0) continue;
       std::array<int, 4> next{};
-      const int n = neighbours(x, next);
+      const int n = grid_.free_neighbours(x, next);
       int best = -1;
       int best_degree = 5;
       for (int m = 0; m < n; ++m) {
@@ -161,7 +159,7 @@ class CycleCover {
     std::array<int, 4> next{};
     for (std::size_t h = 0; h < queue.size() && queue.size() <= 2 * limit; ++h) {
       const int u = queue[h];  // a cell reached by a matched edge (or x)
-      const int n = neighbours(u, next);
+      const int n = grid_.free_neighbours(u, next);
       for (int m = 0; m < n; ++m) {
         const int y = next[static_cast<std::size_t>(m)];
         if (succ_[at(y)] >= 0 || seen_[at(y)] == search_epoch_ || y == mate_[at(u)]) continue;
@@ -359,7 +357,7 @@ class CycleCover {
   void visit(EmitFrame& f, int cell, std::vector<int>& walk) {
     f.x = cell;
     f.k = 0;
-    f.n = neighbours(cell, f.next);
+    f.n = grid_.free_neighbours(cell, f.next);
     walk.push_back(cell);
   }
 

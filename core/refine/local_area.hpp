@@ -18,10 +18,6 @@ struct LocalArea {
   int start = 0;           ///< local index
 
   Cell to_global(Cell local) const { return {local.row + row0, local.col + col0}; }
-
-  /// The neighbours of cell i in the area: the local grid's free cells are
-  /// the area's.
-  int neighbours(int i, std::array<int, 4>& out) const { return grid.free_neighbours(i, out); }
 };
 
 LocalArea crop(const Grid& grid, const std::vector<int>& cells, int start, int pad_row, int pad_col);

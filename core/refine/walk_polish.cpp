@@ -226,7 +226,7 @@ class WalkPolisher {
     std::vector<int> adjacency(n * 4, n_);
     std::array<int, 4> next{};
     for (int c = 0; c < n_; ++c) {
-      const int count = area_.neighbours(cell(c), next);
+      const int count = area_.grid.free_neighbours(cell(c), next);
       for (int k = 0; k < count; ++k)
         adjacency[static_cast<std::size_t>(c) * 4 + static_cast<std::size_t>(k)] =
             city_of_[static_cast<std::size_t>(next[static_cast<std::size_t>(k)])];
@@ -478,7 +478,7 @@ class WalkPolisher {
     const int heading = walk.size() >= 2 ? here - walk[walk.size() - 2] : 0;
     const int remaining = d(city_of_[static_cast<std::size_t>(here)], target);
     std::array<int, 4> next{};
-    const int count = area_.neighbours(here, next);
+    const int count = area_.grid.free_neighbours(here, next);
     int chosen = -1;
     for (int k = 0; k < count; ++k) {
       const int j = next[static_cast<std::size_t>(k)];
