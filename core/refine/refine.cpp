@@ -667,6 +667,7 @@ class Refiner {
       if (!move) return false;
       ++stats_.iterations;
       const double before = std::max(time_of(s, a), time_of(s, b));
+      if (!price(s, *move, before + kEps)) continue;
       const double after = std::max(move->donor_cost.time, move->receiver_cost.time);
       const bool evener = after <= before + kEps && move->donor_cost.time + move->receiver_cost.time <
                                                         time_of(s, a) + time_of(s, b) - kEps;
@@ -697,9 +698,7 @@ class Refiner {
       std::optional<State> next = hand_along(s, chain, k, blob);
       if (!next) return false;
       stats_.iterations += static_cast<int>(chain.size() / 2);
-      double after = 0.0;
-      for (int r : chain) after = std::max(after, time_of(*next, r));
-      if (after < time_of(s, a) - kEps) {
+      if (plan_chain(s, *next, chain, time_of(s, a) - kEps)) {
         ++stats_.accepted;
         ++moves_committed_;
         s = std::move(*next);
@@ -736,8 +735,8 @@ class Refiner {
   }
 
   /// s with about k cells handed over along every link of the chain, the
-  /// donor end first, and the chain's paths re-planned; none when a link
-  /// has no cell to give.
+  /// donor end first (plan_chain plans the paths); none when a link has no
+  /// cell to give.
   std::optional<State> hand_along(const State& s, const std::vector<int>& chain, int k, bool blob) {
     State next = s;
     for (std::size_t h = 0; h + 1 < chain.size(); ++h) {
@@ -759,12 +758,20 @@ class Refiner {
       next.cells[static_cast<std::size_t>(to)] = std::move(receiver);
       for (int c : moved) next.owner[static_cast<std::size_t>(c)] = to;
     }
-    for (int r : chain) {
-      const auto i = static_cast<std::size_t>(r);
-      next.paths[i] = plan_path(r, next.cells[i], next.variant[i], s.paths[i]);
-      next.cost[i] = cost_of(next.paths[i], options_.turn_cost, speed(r));
-    }
     return next;
+  }
+
+  /// Plans the paths of the chain's robots in `next`, the receiving end
+  /// first (it gains cells, so it fails most): true when every one
+  /// finishes before `limit`, false at the first that does not.
+  bool plan_chain(const State& s, State& next, const std::vector<int>& chain, double limit) {
+    for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
+      const auto i = static_cast<std::size_t>(*it);
+      next.paths[i] = plan_path(*it, next.cells[i], next.variant[i], s.paths[i]);
+      next.cost[i] = cost_of(next.paths[i], options_.turn_cost, speed(*it));
+      if (next.cost[i].time >= limit) return false;
+    }
+    return true;
   }
 
   /// A random small hand-over between two neighbours, kept when neither of
@@ -780,6 +787,7 @@ class Refiner {
     std::optional<Move> move = propose(s, a, b, k, true);
     if (!move) return;
     ++stats_.iterations;
+    if (!price(s, *move, s.objective() - kEps)) return;
     if (std::max(move->donor_cost.time, move->receiver_cost.time) < s.objective() - kEps)
       commit(s, std::move(*move));
   }
@@ -797,11 +805,17 @@ class Refiner {
   /// blocks when the search keeps blocks whole), never a's start, plus
   /// whatever of a that would cut off from its start; none when a has no
   /// cell to give.
+  /// The move's cells only; price() plans its paths.
   std::optional<Move> propose(const State& s, int a, int b, int k, bool blob) {
     int taken = 0;
     std::vector<int> moved = pick_cells(s, a, b, k, blob, taken);
     if (moved.empty()) return std::nullopt;
-    return build_move(s, a, b, std::move(moved), taken);
+    Move move;
+    move.donor = a;
+    move.receiver = b;
+    std::tie(move.donor_cells, move.receiver_cells) = cells_after(s, a, b, moved, taken);
+    move.moved = std::move(moved);
+    return move;
   }
 
   /// The cells propose() hands over, stamped `taken`; empty when a has
@@ -916,19 +930,19 @@ class Refiner {
     return {std::move(donor), std::move(receiver)};
   }
 
-  Move build_move(const State& s, int a, int b, std::vector<int> moved, int taken) {
-    Move move;
-    move.donor = a;
-    move.receiver = b;
-    std::tie(move.donor_cells, move.receiver_cells) = cells_after(s, a, b, moved, taken);
-    move.moved = std::move(moved);
-    move.donor_path = plan_path(a, move.donor_cells, s.variant[static_cast<std::size_t>(a)],
-                                s.paths[static_cast<std::size_t>(a)]);
-    move.receiver_path = plan_path(b, move.receiver_cells, s.variant[static_cast<std::size_t>(b)],
-                                   s.paths[static_cast<std::size_t>(b)]);
-    move.donor_cost = cost_of(move.donor_path, options_.turn_cost, speed(a));
-    move.receiver_cost = cost_of(move.receiver_path, options_.turn_cost, speed(b));
-    return move;
+  /// Plans the move's two paths, the receiver's first: false, with the
+  /// donor's left unplanned, when the receiver alone finishes later than
+  /// `limit`, as no caller keeps such a move (most rejected moves give too
+  /// much, and each path planned is a cycle merge or a polish).
+  bool price(const State& s, Move& move, double limit) {
+    const auto a = static_cast<std::size_t>(move.donor);
+    const auto b = static_cast<std::size_t>(move.receiver);
+    move.receiver_path = plan_path(move.receiver, move.receiver_cells, s.variant[b], s.paths[b]);
+    move.receiver_cost = cost_of(move.receiver_path, options_.turn_cost, speed(move.receiver));
+    if (move.receiver_cost.time > limit) return false;
+    move.donor_path = plan_path(move.donor, move.donor_cells, s.variant[a], s.paths[a]);
+    move.donor_cost = cost_of(move.donor_path, options_.turn_cost, speed(move.donor));
+    return true;
   }
 
   void commit(State& s, Move move) {
