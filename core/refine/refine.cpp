@@ -765,6 +765,9 @@ class Refiner {
   /// first (it gains cells, so it fails most): true when every one
   /// finishes before `limit`, false at the first that does not.
   bool plan_chain(const State& s, State& next, const std::vector<int>& chain, double limit) {
+    for (const int r : chain) {
+      if (at_least_time(r, next.cells[static_cast<std::size_t>(r)]) >= limit) return false;
+    }
     for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
       const auto i = static_cast<std::size_t>(*it);
       next.paths[i] = plan_path(*it, next.cells[i], next.variant[i], s.paths[i]);
@@ -930,6 +933,16 @@ class Refiner {
     return {std::move(donor), std::move(receiver)};
   }
 
+  /// A floor on robot r's time over `cells`, known without planning: a
+  /// covering path is as long as its cells at least, and turns only add
+  /// to its time (turn_cost >= 0). A move that would pass on a large
+  /// cut-off part of the donor fails on it unplanned (paper-b-1's round on
+  /// polished paths offered a robot that could take 250 cells 439, and
+  /// polishing those costs thrice a usual move).
+  double at_least_time(int r, const std::vector<int>& cells) const {
+    return static_cast<double>(cells.size()) / speed(r);
+  }
+
   /// Plans the move's two paths, the receiver's first: false, with the
   /// donor's left unplanned, when the receiver alone finishes later than
   /// `limit`, as no caller keeps such a move (most rejected moves give too
@@ -937,6 +950,7 @@ class Refiner {
   bool price(const State& s, Move& move, double limit) {
     const auto a = static_cast<std::size_t>(move.donor);
     const auto b = static_cast<std::size_t>(move.receiver);
+    if (at_least_time(move.receiver, move.receiver_cells) > limit) return false;
     move.receiver_path = plan_path(move.receiver, move.receiver_cells, s.variant[b], s.paths[b]);
     move.receiver_cost = cost_of(move.receiver_path, options_.turn_cost, speed(move.receiver));
     if (move.receiver_cost.time > limit) return false;
