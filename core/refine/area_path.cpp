@@ -334,38 +334,73 @@ void for_each_candidate(const Grid& grid, const std::vector<int>& cells, int sta
 
 }  // namespace
 
+namespace {
+
+/// The best candidate so far of plan_area_path, and how it is weighed.
+struct BestPath {
+  CoveragePath path;
+  PathCost cost;
+  PathVariant variant;
+
+  /// Keeps the local walk when it is better at `effort` (or the first).
+  void offer(const LocalArea& area, std::vector<int> local, const PathVariant& of, double turn_cost,
+             double speed, const PathEffort& effort, std::vector<PathChoice>* weighed, int way) {
+    cut_revisits(local, area.grid.size());
+    const PathCost c = local_cost(local, turn_cost, speed);
+    if (weighed != nullptr) weighed->push_back({c, of, way});
+    if (path.cells.empty() || better_within(c, cost, effort.turns_within)) {
+      path = to_global(area, local);
+      cost = c;
+      variant = of;
+    }
+  }
+
+  /// The polish plan_area_path ends with, when its effort asks for one and
+  /// the best does not already finish within turns_within.
+  void polish(const Grid& grid, const std::vector<int>& cells, int start, double turn_cost, double speed,
+              const PathEffort& effort) {
+    constexpr double kEps = 1e-9;
+    const bool fits = effort.turns_within > 0.0 && cost.time <= effort.turns_within + kEps;
+    if (effort.polish_kicks < 0 || path.cells.empty() || fits) return;
+    const LocalArea area = crop(grid, cells, start, 0, 0);
+    const int target = effort.turns_within > 0.0 ? static_cast<int>(effort.turns_within * speed + kEps) : 0;
+    // A polished walk cannot be rebuilt from its variant: not weighed.
+    offer(area,
+          polish_walk(area, to_local(area, path),
+                      PolishEffort{effort.polish_kicks, effort.polish_seed, target}),
+          variant, turn_cost, speed, effort, nullptr, 0);
+  }
+};
+
+}  // namespace
+
 CoveragePath plan_area_path(const Grid& grid, const std::vector<int>& cells, int start, double turn_cost,
                             double speed, const PathEffort& effort, PathVariant* chosen,
                             std::vector<PathChoice>* weighed) {
-  CoveragePath best;
-  PathCost best_cost;
-  PathVariant best_variant;
+  BestPath best;
   // Weighed on local indices: only the winner is converted to grid cells.
   auto offer = [&](const LocalArea& area, std::vector<int> local, const PathVariant& variant, int way) {
-    cut_revisits(local, area.grid.size());
-    const PathCost cost = local_cost(local, turn_cost, speed);
-    if (weighed != nullptr) weighed->push_back({cost, variant, way});
-    if (best.cells.empty() || better_within(cost, best_cost, effort.turns_within)) {
-      best = to_global(area, local);
-      best_cost = cost;
-      best_variant = variant;
-    }
+    best.offer(area, std::move(local), variant, turn_cost, speed, effort, weighed, way);
   };
   if (weighed != nullptr) weighed->clear();
   for_each_candidate(grid, cells, start, effort, offer);
-  constexpr double kEps = 1e-9;
-  const bool fits = effort.turns_within > 0.0 && best_cost.time <= effort.turns_within + kEps;
-  if (effort.polish_kicks >= 0 && !best.cells.empty() && !fits) {
-    const LocalArea area = crop(grid, cells, start, 0, 0);
-    const int target = effort.turns_within > 0.0 ? static_cast<int>(effort.turns_within * speed + kEps) : 0;
-    weighed = nullptr;  // a polished walk cannot be rebuilt from its variant
-    offer(area,
-          polish_walk(area, to_local(area, best),
-                      PolishEffort{effort.polish_kicks, effort.polish_seed, target}),
-          best_variant, 0);
+  best.polish(grid, cells, start, turn_cost, speed, effort);
+  if (chosen != nullptr) *chosen = best.variant;
+  return std::move(best.path);
+}
+
+CoveragePath plan_area_path_from(const Grid& grid, const std::vector<int>& cells, int start, double turn_cost,
+                                 double speed, const PathEffort& effort,
+                                 const std::vector<PathChoice>& weighed, PathVariant* chosen) {
+  const PathChoice* pick = nullptr;
+  for (const PathChoice& choice : weighed) {
+    if (pick == nullptr || better_within(choice.cost, pick->cost, effort.turns_within)) pick = &choice;
   }
-  if (chosen != nullptr) *chosen = best_variant;
-  return best;
+  BestPath best;
+  if (pick != nullptr) best = {rebuilt_area_path(grid, cells, start, *pick), pick->cost, pick->variant};
+  best.polish(grid, cells, start, turn_cost, speed, effort);
+  if (chosen != nullptr) *chosen = best.variant;
+  return std::move(best.path);
 }
 
 CoveragePath rebuilt_area_path(const Grid& grid, const std::vector<int>& cells, int start,

@@ -69,6 +69,14 @@ CoveragePath plan_area_path(const Grid& grid, const std::vector<int>& cells, int
                             double speed, const PathEffort& effort = {}, PathVariant* chosen = nullptr,
                             std::vector<PathChoice>* weighed = nullptr);
 
+/// plan_area_path's answer at `effort` from `weighed`, the candidates a
+/// call for these very cells weighed at the same variants and walks (its
+/// other fields may differ): the best of them is rebuilt and polished as
+/// there, without planning the others again.
+CoveragePath plan_area_path_from(const Grid& grid, const std::vector<int>& cells, int start, double turn_cost,
+                                 double speed, const PathEffort& effort,
+                                 const std::vector<PathChoice>& weighed, PathVariant* chosen = nullptr);
+
 /// The path of `choice`, weighed by plan_area_path for these very cells and
 /// start: only that candidate is planned.
 CoveragePath rebuilt_area_path(const Grid& grid, const std::vector<int>& cells, int start,

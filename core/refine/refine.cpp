@@ -326,26 +326,47 @@ class Refiner {
   }
 
   /// plan_area_path for robot r, answered from the memo when it was asked
-  /// the same before. `chosen` receives the variant that won, as there.
+  /// the same before, and from the candidates the finishing re-plan
+  /// weighed when they are those it would weigh. `chosen` receives the
+  /// variant that won, as there.
   CoveragePath planned(int r, const std::vector<int>& cells, const PathEffort& effort, PathVariant* chosen) {
     if (const PlanMemo::Answer* known = memo_.find(r, cells, effort)) {
       if (chosen != nullptr) *chosen = known->chosen;
       return known->path;
     }
     PlanMemo::Answer answer;
-    answer.path = plan_area_path(grid_, cells, problem_.start_index(r), options_.turn_cost, speed(r), effort,
-                                 &answer.chosen);
+    const int start = problem_.start_index(r);
+    if (const std::vector<PathChoice>* candidates = weighed_for(r, cells, effort)) {
+      answer.path = refine_detail::plan_area_path_from(grid_, cells, start, options_.turn_cost, speed(r),
+                                                       effort, *candidates, &answer.chosen);
+    } else {
+      answer.path = plan_area_path(grid_, cells, start, options_.turn_cost, speed(r), effort, &answer.chosen);
+    }
     if (chosen != nullptr) *chosen = answer.chosen;
     memo_.store(r, cells, effort, answer);
     return std::move(answer.path);
   }
 
+  /// The candidates the finishing re-plan weighed for robot r, when they
+  /// are those plan_area_path would weigh for `cells` at `effort` (every
+  /// variant, the same walks); null otherwise.
+  const std::vector<PathChoice>* weighed_for(int r, const std::vector<int>& cells,
+                                             const PathEffort& effort) const {
+    const auto i = static_cast<std::size_t>(r);
+    const PathVariant& v = effort.variant;
+    const bool every_variant = v.parity < 0 && v.rows_first < 0 && v.kind == PathVariant::Kind::kAny;
+    if (!every_variant || effort.walks != weighed_walks_ || i >= weighed_.size() || weighed_[i].empty())
+      return nullptr;
+    return weighed_cells_[i] == cells ? &weighed_[i] : nullptr;
+  }
+
   /// Each sub-area as it is, with the best path found at this effort;
-  /// `remember` keeps every candidate's cost for turn_less.
+  /// `remember` keeps every candidate's cost for turn_less and the polish.
   void improve_paths(State& s, const PathEffort& effort, bool remember = false) {
     if (remember) {
       weighed_.assign(static_cast<std::size_t>(robots()), {});
       weighed_cells_.assign(static_cast<std::size_t>(robots()), {});
+      weighed_walks_ = effort.walks;
     }
     for (int r = 0; r < robots(); ++r) {
       if (out_of_budget()) return;
@@ -991,6 +1012,7 @@ class Refiner {
   /// they were planned for.
   std::vector<std::vector<PathChoice>> weighed_;
   std::vector<std::vector<int>> weighed_cells_;
+  bool weighed_walks_ = false;  ///< whether those candidates include the walks
   PlanMemo memo_;
   RefineStats stats_;
 };
