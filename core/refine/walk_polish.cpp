@@ -249,9 +249,17 @@ class WalkPolisher {
       seen[c] = frontier[c] = std::uint64_t{1} << static_cast<unsigned>(b);
       dist_[c * n + c] = 0;
     }
+    const std::uint64_t every_source =
+        count == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << static_cast<unsigned>(count)) - 1;
     for (int level = 1;; ++level) {
       bool grew = false;
       for (std::size_t c = 0; c < n; ++c) {
+        // Past the first levels most cities have been reached by every
+        // source: one load instead of four.
+        if (seen[c] == every_source) {
+          reached[c] = 0;
+          continue;
+        }
         const int* around = &adjacency[c * 4];
         const std::uint64_t fresh =
             (frontier[static_cast<std::size_t>(around[0])] | frontier[static_cast<std::size_t>(around[1])] |
