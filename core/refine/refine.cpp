@@ -45,11 +45,16 @@ constexpr int kCellRoundIterationsPerRobot = 10;
 /// many cells' worth (blocks of four when the search keeps blocks whole).
 constexpr double kChainGapCells = 1.0;
 constexpr int kChainSeedTries = 4;
-/// Kicks of the iterated local search that shortens each final path.
-constexpr int kPolishKicks = 200;
-/// The balancing round on polished paths: moves per robot, and kicks per path.
+/// Kicks of the iterated local search that shortens each final path, and
+/// of each path a move of the balancing round on polished paths repairs.
+/// With the polish's wider kicks (walk_polish.cpp), 120 and 15 find plans
+/// as short as 200 and 30 did with narrower ones (geometric mean llp/LB
+/// over 22 maps x 3 seeds 1.1105 against 1.1106) for 12 % fewer
+/// instructions on paper-b.
+constexpr int kPolishKicks = 120;
+/// The balancing round on polished paths: moves per robot.
 constexpr int kRebalanceMovesPerRobot = 6;
-constexpr int kRebalanceKicks = 30;
+constexpr int kRebalanceKicks = 15;
 /// Caps those moves by the squared cells they polish in all: four robots on
 /// 40x40 get their 24 moves, 32 on den520d (880 cells each) four.
 constexpr double kRebalanceWork = 3.2e6;

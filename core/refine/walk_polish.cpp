@@ -15,7 +15,10 @@ namespace {
 constexpr int kNearest = 10;
 /// A kick swaps two neighbouring stretches of at most this many cities, so
 /// the descent after it repairs a small region instead of the whole tour.
-constexpr int kKickWindow = 30;
+/// Narrower kicks are cheaper but escape less: with 15 and 8, maze-32 went
+/// from 1.14 to 1.22 and 1.25 (llp/LB, seeds 1 and 2); 50 beat 30 on
+/// nearly every bench map at the same number of kicks.
+constexpr int kKickWindow = 50;
 constexpr int kMaxSegment = 3;
 
 /// A deterministic generator of its own, so walks do not depend on the
