@@ -358,7 +358,7 @@ struct BestPath {
   /// The polish plan_area_path ends with, when its effort asks for one and
   /// the best does not already finish within turns_within.
   void polish(const Grid& grid, const std::vector<int>& cells, int start, double turn_cost, double speed,
-              const PathEffort& effort) {
+              const PathEffort& effort, DistanceCache* tables) {
     constexpr double kEps = 1e-9;
     const bool fits = effort.turns_within > 0.0 && cost.time <= effort.turns_within + kEps;
     if (effort.polish_kicks < 0 || path.cells.empty() || fits) return;
@@ -367,7 +367,7 @@ struct BestPath {
     // A polished walk cannot be rebuilt from its variant: not weighed.
     offer(area,
           polish_walk(area, to_local(area, path),
-                      PolishEffort{effort.polish_kicks, effort.polish_seed, target}),
+                      PolishEffort{effort.polish_kicks, effort.polish_seed, target}, tables),
           variant, turn_cost, speed, effort, nullptr, 0);
   }
 };
@@ -376,7 +376,7 @@ struct BestPath {
 
 CoveragePath plan_area_path(const Grid& grid, const std::vector<int>& cells, int start, double turn_cost,
                             double speed, const PathEffort& effort, PathVariant* chosen,
-                            std::vector<PathChoice>* weighed) {
+                            std::vector<PathChoice>* weighed, DistanceCache* tables) {
   BestPath best;
   // Weighed on local indices: only the winner is converted to grid cells.
   auto offer = [&](const LocalArea& area, std::vector<int> local, const PathVariant& variant, int way) {
@@ -384,21 +384,22 @@ CoveragePath plan_area_path(const Grid& grid, const std::vector<int>& cells, int
   };
   if (weighed != nullptr) weighed->clear();
   for_each_candidate(grid, cells, start, effort, offer);
-  best.polish(grid, cells, start, turn_cost, speed, effort);
+  best.polish(grid, cells, start, turn_cost, speed, effort, tables);
   if (chosen != nullptr) *chosen = best.variant;
   return std::move(best.path);
 }
 
 CoveragePath plan_area_path_from(const Grid& grid, const std::vector<int>& cells, int start, double turn_cost,
                                  double speed, const PathEffort& effort,
-                                 const std::vector<PathChoice>& weighed, PathVariant* chosen) {
+                                 const std::vector<PathChoice>& weighed, PathVariant* chosen,
+                                 DistanceCache* tables) {
   const PathChoice* pick = nullptr;
   for (const PathChoice& choice : weighed) {
     if (pick == nullptr || better_within(choice.cost, pick->cost, effort.turns_within)) pick = &choice;
   }
   BestPath best;
   if (pick != nullptr) best = {rebuilt_area_path(grid, cells, start, *pick), pick->cost, pick->variant};
-  best.polish(grid, cells, start, turn_cost, speed, effort);
+  best.polish(grid, cells, start, turn_cost, speed, effort, tables);
   if (chosen != nullptr) *chosen = best.variant;
   return std::move(best.path);
 }
@@ -418,10 +419,11 @@ CoveragePath rebuilt_area_path(const Grid& grid, const std::vector<int>& cells, 
 }
 
 CoveragePath repaired_area_path(const Grid& grid, const std::vector<int>& cells, int start,
-                                const CoveragePath& before, const PolishEffort& effort) {
+                                const CoveragePath& before, const PolishEffort& effort,
+                                DistanceCache* tables) {
   if (static_cast<int>(cells.size()) > kMaxPolishCells) return {};
   const LocalArea area = crop(grid, cells, start, 0, 0);
-  std::vector<int> walk = repair_walk(area, to_local(area, before), effort);
+  std::vector<int> walk = repair_walk(area, to_local(area, before), effort, tables);
   if (walk.empty()) return {};
   cut_revisits(walk, area.grid.size());
   return to_global(area, walk);

@@ -64,10 +64,11 @@ bool better_within(const PathCost& a, const PathCost& b, double turns_within);
 /// its cost does not grow with the map. `chosen` receives the variant
 /// that won; `weighed` (when given) every candidate before the polish, in
 /// the order they were weighed, so that a caller can pick among them
-/// again by another rule.
+/// again by another rule; `tables` (when given) the polish's distance
+/// tables to reuse and keep.
 CoveragePath plan_area_path(const Grid& grid, const std::vector<int>& cells, int start, double turn_cost,
                             double speed, const PathEffort& effort = {}, PathVariant* chosen = nullptr,
-                            std::vector<PathChoice>* weighed = nullptr);
+                            std::vector<PathChoice>* weighed = nullptr, DistanceCache* tables = nullptr);
 
 /// plan_area_path's answer at `effort` from `weighed`, the candidates a
 /// call for these very cells weighed at the same variants and walks (its
@@ -75,7 +76,8 @@ CoveragePath plan_area_path(const Grid& grid, const std::vector<int>& cells, int
 /// there, without planning the others again.
 CoveragePath plan_area_path_from(const Grid& grid, const std::vector<int>& cells, int start, double turn_cost,
                                  double speed, const PathEffort& effort,
-                                 const std::vector<PathChoice>& weighed, PathVariant* chosen = nullptr);
+                                 const std::vector<PathChoice>& weighed, PathVariant* chosen = nullptr,
+                                 DistanceCache* tables = nullptr);
 
 /// The path of `choice`, weighed by plan_area_path for these very cells and
 /// start: only that candidate is planned.
@@ -86,6 +88,7 @@ CoveragePath rebuilt_area_path(const Grid& grid, const std::vector<int>& cells, 
 /// before cells moved in or out; empty when the sub-area is too large for
 /// it (the caller plans from scratch then).
 CoveragePath repaired_area_path(const Grid& grid, const std::vector<int>& cells, int start,
-                                const CoveragePath& before, const PolishEffort& effort);
+                                const CoveragePath& before, const PolishEffort& effort,
+                                DistanceCache* tables = nullptr);
 
 }  // namespace gridsweep::refine_detail

@@ -323,8 +323,9 @@ class Refiner {
   CoveragePath plan_path(int r, const std::vector<int>& cells, const PathVariant& variant,
                          const CoveragePath& before) {
     if (move_polish_kicks_ >= 0) {
-      CoveragePath repaired = refine_detail::repaired_area_path(
-          grid_, cells, problem_.start_index(r), before, PolishEffort{move_polish_kicks_, polish_seed(r), 0});
+      CoveragePath repaired =
+          refine_detail::repaired_area_path(grid_, cells, problem_.start_index(r), before,
+                                            PolishEffort{move_polish_kicks_, polish_seed(r), 0}, &tables_);
       if (!repaired.cells.empty()) return repaired;
     }
     return planned(r, cells, PathEffort{variant, false}, nullptr);
@@ -343,9 +344,10 @@ class Refiner {
     const int start = problem_.start_index(r);
     if (const std::vector<PathChoice>* candidates = weighed_for(r, cells, effort)) {
       answer.path = refine_detail::plan_area_path_from(grid_, cells, start, options_.turn_cost, speed(r),
-                                                       effort, *candidates, &answer.chosen);
+                                                       effort, *candidates, &answer.chosen, &tables_);
     } else {
-      answer.path = plan_area_path(grid_, cells, start, options_.turn_cost, speed(r), effort, &answer.chosen);
+      answer.path = plan_area_path(grid_, cells, start, options_.turn_cost, speed(r), effort, &answer.chosen,
+                                   nullptr, &tables_);
     }
     if (chosen != nullptr) *chosen = answer.chosen;
     memo_.store(r, cells, effort, answer);
@@ -390,7 +392,7 @@ class Refiner {
     // Candidates to remember are planned afresh: the memo keeps answers only.
     CoveragePath path = weighed != nullptr
                             ? plan_area_path(grid_, s.cells[i], problem_.start_index(r), options_.turn_cost,
-                                             speed(r), effort, &s.variant[i], weighed)
+                                             speed(r), effort, &s.variant[i], weighed, &tables_)
                             : planned(r, s.cells[i], effort, &s.variant[i]);
     const PathCost cost = cost_of(path, options_.turn_cost, speed(r));
     if (better_within(cost, s.cost[i], effort.turns_within)) {
@@ -1019,6 +1021,7 @@ class Refiner {
   std::vector<std::vector<int>> weighed_cells_;
   bool weighed_walks_ = false;  ///< whether those candidates include the walks
   PlanMemo memo_;
+  refine_detail::DistanceCache tables_;  ///< the polishes' distance tables
   RefineStats stats_;
 };
 

@@ -4,6 +4,7 @@
 #include <array>
 #include <bit>
 #include <limits>
+#include <memory>
 
 namespace gridsweep::refine_detail {
 
@@ -39,6 +40,264 @@ class SplitMix {
   std::uint64_t state_;
 };
 
+constexpr std::uint16_t kUnreached = std::numeric_limits<std::uint16_t>::max();
+/// A table is derived from a kept one when the sub-area gained or lost at
+/// most this many cells: each gained costs a search and a pass over the
+/// table, each lost the searches of the rows it lengthens.
+constexpr std::size_t kMostCellsChanged = 8;
+
+/// Each city's four neighbours by city (n marks a missing one, after the
+/// others), built once so that the searches touch no grid.
+std::vector<int> city_adjacency(const LocalArea& area, const std::vector<int>& city_of) {
+  const int n = static_cast<int>(area.cells.size());
+  std::vector<int> adjacency(static_cast<std::size_t>(n) * 4, n);
+  std::array<int, 4> next{};
+  for (int c = 0; c < n; ++c) {
+    const int count = area.grid.free_neighbours(area.cells[static_cast<std::size_t>(c)], next);
+    for (int k = 0; k < count; ++k)
+      adjacency[static_cast<std::size_t>(c) * 4 + static_cast<std::size_t>(k)] =
+          city_of[static_cast<std::size_t>(next[static_cast<std::size_t>(k)])];
+  }
+  return adjacency;
+}
+
+/// The area's cells as the cache knows them: row * 2^32 + column, in the
+/// order of the cities (ascending, as local indices are).
+std::vector<std::int64_t> table_key(const LocalArea& area) {
+  std::vector<std::int64_t> key;
+  key.reserve(area.cells.size());
+  for (int c : area.cells) {
+    const Cell g = area.to_global(area.grid.cell(c));
+    key.push_back(static_cast<std::int64_t>(g.row) * (std::int64_t{1} << 32) + g.col);
+  }
+  return key;
+}
+
+/// Distances from cities first..first+count-1, level by level: a bit set
+/// in frontier[c] is a source whose search reached c in the last level.
+void measure_from(const std::vector<int>& adjacency, int first, int count, std::vector<std::uint16_t>& dist) {
+  const std::size_t n = adjacency.size() / 4;
+  std::vector<std::uint64_t> seen(n, 0);
+  // One word more, for the missing neighbour: it stays empty.
+  std::vector<std::uint64_t> frontier(n + 1, 0);
+  std::vector<std::uint64_t> reached(n + 1, 0);
+  for (int b = 0; b < count; ++b) {
+    const std::size_t c = static_cast<std::size_t>(first) + static_cast<std::size_t>(b);
+    seen[c] = frontier[c] = std::uint64_t{1} << static_cast<unsigned>(b);
+    dist[c * n + c] = 0;
+  }
+  const std::uint64_t every_source =
+      count == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << static_cast<unsigned>(count)) - 1;
+  for (int level = 1;; ++level) {
+    bool grew = false;
+    for (std::size_t c = 0; c < n; ++c) {
+      // Past the first levels most cities have been reached by every
+      // source: one load instead of four.
+      if (seen[c] == every_source) {
+        reached[c] = 0;
+        continue;
+      }
+      const int* around = &adjacency[c * 4];
+      const std::uint64_t fresh =
+          (frontier[static_cast<std::size_t>(around[0])] | frontier[static_cast<std::size_t>(around[1])] |
+           frontier[static_cast<std::size_t>(around[2])] | frontier[static_cast<std::size_t>(around[3])]) &
+          ~seen[c];
+      reached[c] = fresh;
+      if (fresh == 0) continue;
+      grew = true;
+      seen[c] |= fresh;
+      // The table is symmetric: row c, column of each source.
+      std::uint16_t* row = &dist[c * n + static_cast<std::size_t>(first)];
+      for (std::uint64_t bits = fresh; bits != 0; bits &= bits - 1)
+        row[std::countr_zero(bits)] = static_cast<std::uint16_t>(level);
+    }
+    if (!grew) return;
+    frontier.swap(reached);
+  }
+}
+
+/// Each city's kNearest first cities reached by a breadth-first search
+/// from it, in the order the search reaches them.
+std::vector<int> list_nearest(const std::vector<int>& adjacency) {
+  const int n = static_cast<int>(adjacency.size() / 4);
+  std::vector<int> near(static_cast<std::size_t>(n) * kNearest, -1);
+  std::vector<int> stamp(static_cast<std::size_t>(n), -1);
+  std::array<int, kNearest + 1> queue{};
+  for (int source = 0; source < n; ++source) {
+    int* listed = &near[static_cast<std::size_t>(source) * kNearest];
+    std::size_t tail = 0;
+    queue[tail++] = source;
+    stamp[static_cast<std::size_t>(source)] = source;
+    for (std::size_t h = 0; h < tail && tail < queue.size(); ++h) {
+      const int* around = &adjacency[static_cast<std::size_t>(queue[h]) * 4];
+      for (int k = 0; k < 4 && around[k] < n && tail < queue.size(); ++k) {
+        const auto j = static_cast<std::size_t>(around[k]);
+        if (stamp[j] == source) continue;
+        stamp[j] = source;
+        listed[tail - 1] = around[k];
+        queue[tail++] = around[k];
+      }
+    }
+  }
+  return near;
+}
+
+/// One breadth-first search: the row of `source`, preset to kUnreached.
+/// False when it does not reach every city.
+bool search_from(const std::vector<int>& adjacency, int source, std::uint16_t* row, std::vector<int>& queue) {
+  const int n = static_cast<int>(adjacency.size() / 4);
+  queue.assign(1, source);
+  row[source] = 0;
+  for (std::size_t h = 0; h < queue.size(); ++h) {
+    const int c = queue[h];
+    const int* around = &adjacency[static_cast<std::size_t>(c) * 4];
+    for (int k = 0; k < 4 && around[k] < n; ++k) {
+      if (row[around[k]] != kUnreached) continue;
+      row[around[k]] = static_cast<std::uint16_t>(row[c] + 1);
+      queue.push_back(around[k]);
+    }
+  }
+  return static_cast<int>(queue.size()) == n;
+}
+
+/// The distances of `key`'s area from those of `base`, a connected area
+/// of fewer of its cells: a shortest path that uses a new cell m is as
+/// long as a path to m and one from m, so searches from the new cells and
+/// one pass over the table per new cell give exactly the table a search
+/// from every city does. False, dist untouched, when the area is not
+/// connected.
+bool extend_table(const DistanceTable& base, const std::vector<std::int64_t>& key,
+                  const std::vector<int>& adjacency, std::vector<std::uint16_t>& dist) {
+  const std::size_t n = key.size();
+  const std::size_t n0 = base.cells.size();
+  std::vector<std::size_t> old_at(n0);  // city of base -> city here
+  std::vector<int> fresh;               // cities base lacks
+  for (std::size_t i = 0, j = 0; j < n; ++j) {
+    if (i < n0 && base.cells[i] == key[j]) {
+      old_at[i++] = j;
+    } else {
+      fresh.push_back(static_cast<int>(j));
+    }
+  }
+  std::vector<std::uint16_t> out(n * n, kUnreached);
+  std::vector<int> queue;
+  for (int m : fresh) {
+    if (!search_from(adjacency, m, &out[static_cast<std::size_t>(m) * n], queue)) return false;
+  }
+  // Columns only once every search is done: a search reads its own row as
+  // its marks of the cities it has reached.
+  for (int m : fresh) {
+    for (std::size_t x = 0; x < n; ++x)
+      out[x * n + static_cast<std::size_t>(m)] = out[static_cast<std::size_t>(m) * n + x];
+  }
+  for (std::size_t i = 0; i < n0; ++i) {
+    const std::uint16_t* from = &base.dist[i * n0];
+    std::uint16_t* to = &out[old_at[i] * n];
+    for (std::size_t k = 0; k < n0; ++k) to[old_at[k]] = from[k];
+  }
+  for (int m : fresh) {
+    const std::uint16_t* via = &out[static_cast<std::size_t>(m) * n];
+    for (std::size_t i = 0; i < n0; ++i) {
+      std::uint16_t* row = &out[old_at[i] * n];
+      const int to_m = row[static_cast<std::size_t>(m)];
+      for (std::size_t v = 0; v < n; ++v)
+        row[v] = static_cast<std::uint16_t>(std::min<int>(row[v], to_m + via[v]));
+    }
+  }
+  dist = std::move(out);
+  return true;
+}
+
+/// The distances of `key`'s area from those of `base`, a connected area
+/// of more cells. Removing cells can only lengthen paths, and a distance
+/// from u lengthens only if some city next to a removed one loses every
+/// predecessor on u's shortest paths (those of the others keep theirs):
+/// the rows of the sources where that happens are searched again, the
+/// others copied. False, dist untouched, when the area is not connected.
+bool shrink_table(const DistanceTable& base, const std::vector<std::int64_t>& key,
+                  const std::vector<int>& adjacency, std::vector<std::uint16_t>& dist) {
+  const std::size_t n = key.size();
+  const std::size_t n0 = base.cells.size();
+  std::vector<std::size_t> old_of(n);  // city here -> city of base
+  std::vector<int> new_of(n0, -1);     // city of base -> city here, -1 when gone
+  std::vector<std::size_t> gone;
+  for (std::size_t i = 0, j = 0; i < n0; ++i) {
+    if (j < n && base.cells[i] == key[j]) {
+      old_of[j] = i;
+      new_of[i] = static_cast<int>(j++);
+    } else {
+      gone.push_back(i);
+    }
+  }
+  // The cities next to each gone one (distance 1 in base), by city here.
+  std::vector<std::pair<std::size_t, int>> next_to_gone;  // (gone city of base, city here)
+  for (std::size_t m : gone) {
+    for (std::size_t x = 0; x < n0; ++x) {
+      if (base.dist[m * n0 + x] == 1 && new_of[x] >= 0) next_to_gone.emplace_back(m, new_of[x]);
+    }
+  }
+  std::vector<std::uint16_t> out(n * n, kUnreached);
+  std::vector<int> queue;
+  for (std::size_t u = 0; u < n; ++u) {
+    const std::uint16_t* from = &base.dist[old_of[u] * n0];
+    std::uint16_t* row = &out[u * n];
+    bool lengthens = false;
+    for (const auto& [m, w] : next_to_gone) {
+      const int dw = from[old_of[static_cast<std::size_t>(w)]];
+      if (dw != from[m] + 1) continue;
+      bool kept = false;
+      const int* around = &adjacency[static_cast<std::size_t>(w) * 4];
+      for (int k = 0; k < 4 && around[k] < static_cast<int>(n) && !kept; ++k)
+        kept = from[old_of[static_cast<std::size_t>(around[k])]] == dw - 1;
+      if (!kept) {
+        lengthens = true;
+        break;
+      }
+    }
+    if (!lengthens) {
+      for (std::size_t v = 0; v < n; ++v) row[v] = from[old_of[v]];
+    } else if (!search_from(adjacency, static_cast<int>(u), row, queue)) {
+      return false;
+    }
+  }
+  dist = std::move(out);
+  return true;
+}
+
+/// The area's table: kept in `tables` already, or extended from a kept
+/// one of a few cells fewer, or shrunk from one of a few cells more, or
+/// measured by breadth-first searches, 64 at a time (one bit of a word
+/// each). A new table is kept when the area is connected.
+std::shared_ptr<const DistanceTable> table_for(const LocalArea& area, const std::vector<int>& city_of,
+                                               DistanceCache* tables) {
+  std::vector<std::int64_t> key = tables != nullptr ? table_key(area) : std::vector<std::int64_t>{};
+  if (tables != nullptr) {
+    if (std::shared_ptr<const DistanceTable> kept = tables->find(key)) return kept;
+  }
+  const std::vector<int> adjacency = city_adjacency(area, city_of);
+  auto table = std::make_shared<DistanceTable>();
+  const std::shared_ptr<const DistanceTable> base =
+      tables != nullptr ? tables->subset_of(key, kMostCellsChanged) : nullptr;
+  bool derived = base != nullptr && extend_table(*base, key, adjacency, table->dist);
+  if (!derived && tables != nullptr) {
+    const std::shared_ptr<const DistanceTable> larger = tables->superset_of(key, kMostCellsChanged);
+    derived = larger != nullptr && shrink_table(*larger, key, adjacency, table->dist);
+  }
+  if (!derived) {
+    const int n = static_cast<int>(area.cells.size());
+    table->dist.assign(static_cast<std::size_t>(n) * static_cast<std::size_t>(n), kUnreached);
+    for (int first = 0; first < n; first += 64)
+      measure_from(adjacency, first, std::min(64, n - first), table->dist);
+  }
+  table->near = list_nearest(adjacency);
+  table->cells = std::move(key);
+  const bool connected =
+      std::find(table->dist.begin(), table->dist.begin() + static_cast<std::ptrdiff_t>(area.cells.size()),
+                kUnreached) == table->dist.begin() + static_cast<std::ptrdiff_t>(area.cells.size());
+  if (tables != nullptr && connected) tables->keep(table, derived);
+  return table;
+}
+
 /// A change of the tour and what it saves; delta < 0 shortens it.
 struct TourMove {
   enum class Kind { kNone, kReverse, kShift };
@@ -51,20 +310,19 @@ struct TourMove {
 };
 
 class WalkPolisher {
-  static constexpr std::uint16_t kUnreached = std::numeric_limits<std::uint16_t>::max();
-
  public:
-  explicit WalkPolisher(const LocalArea& area) : area_(area), n_(static_cast<int>(area.cells.size())) {
+  WalkPolisher(const LocalArea& area, DistanceCache* tables)
+      : area_(area), n_(static_cast<int>(area.cells.size())) {
     city_of_.assign(static_cast<std::size_t>(area.grid.size()), -1);
     for (int k = 0; k < n_; ++k)
       city_of_[static_cast<std::size_t>(area.cells[static_cast<std::size_t>(k)])] = k;
-    measure_distances();
+    table_ = table_for(area, city_of_, tables);
+    dist_ = table_->dist.data();
+    near_ = table_->near.data();
   }
 
   /// Whether every cell can reach every other (the distance table says).
-  bool connected() const {
-    return std::find(dist_.begin(), dist_.begin() + n_, kUnreached) == dist_.begin() + n_;
-  }
+  bool connected() const { return std::find(dist_, dist_ + n_, kUnreached) == dist_ + n_; }
 
   /// The order of first visits of `cells` (local indices; those not in the
   /// area are skipped), the start first; cities it misses are inserted where
@@ -218,94 +476,6 @@ class WalkPolisher {
   int link_to(int i, int j) const { return j < n_ ? d(at(i), at(j)) : 0; }
   int link_or_end(int i) const { return i + 1 < n_ ? link(i) : 0; }
 
-  /// Breadth-first searches over the cities' own adjacency lists (built
-  /// once, so the searches touch no grid): the table by 64 searches at a
-  /// time, one bit of a word each, as the table is the polisher's largest
-  /// cost; the near lists by a search from each city that stops as soon as
-  /// it has them.
-  void measure_distances() {
-    const auto n = static_cast<std::size_t>(n_);
-    // n_ marks a missing neighbour, after the others.
-    std::vector<int> adjacency(n * 4, n_);
-    std::array<int, 4> next{};
-    for (int c = 0; c < n_; ++c) {
-      const int count = area_.grid.free_neighbours(cell(c), next);
-      for (int k = 0; k < count; ++k)
-        adjacency[static_cast<std::size_t>(c) * 4 + static_cast<std::size_t>(k)] =
-            city_of_[static_cast<std::size_t>(next[static_cast<std::size_t>(k)])];
-    }
-    dist_.assign(n * n, kUnreached);
-    for (int first = 0; first < n_; first += 64) measure_from(adjacency, first, std::min(64, n_ - first));
-    list_nearest(adjacency);
-  }
-
-  /// Distances from cities first..first+count-1, level by level: a bit set
-  /// in frontier[c] is a source whose search reached c in the last level.
-  void measure_from(const std::vector<int>& adjacency, int first, int count) {
-    const auto n = static_cast<std::size_t>(n_);
-    std::vector<std::uint64_t> seen(n, 0);
-    // One word more, for the missing neighbour: it stays empty.
-    std::vector<std::uint64_t> frontier(n + 1, 0);
-    std::vector<std::uint64_t> reached(n + 1, 0);
-    for (int b = 0; b < count; ++b) {
-      const std::size_t c = static_cast<std::size_t>(first) + static_cast<std::size_t>(b);
-      seen[c] = frontier[c] = std::uint64_t{1} << static_cast<unsigned>(b);
-      dist_[c * n + c] = 0;
-    }
-    const std::uint64_t every_source =
-        count == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << static_cast<unsigned>(count)) - 1;
-    for (int level = 1;; ++level) {
-      bool grew = false;
-      for (std::size_t c = 0; c < n; ++c) {
-        // Past the first levels most cities have been reached by every
-        // source: one load instead of four.
-        if (seen[c] == every_source) {
-          reached[c] = 0;
-          continue;
-        }
-        const int* around = &adjacency[c * 4];
-        const std::uint64_t fresh =
-            (frontier[static_cast<std::size_t>(around[0])] | frontier[static_cast<std::size_t>(around[1])] |
-             frontier[static_cast<std::size_t>(around[2])] | frontier[static_cast<std::size_t>(around[3])]) &
-            ~seen[c];
-        reached[c] = fresh;
-        if (fresh == 0) continue;
-        grew = true;
-        seen[c] |= fresh;
-        // The table is symmetric: row c, column of each source.
-        std::uint16_t* row = &dist_[c * n + static_cast<std::size_t>(first)];
-        for (std::uint64_t bits = fresh; bits != 0; bits &= bits - 1)
-          row[std::countr_zero(bits)] = static_cast<std::uint16_t>(level);
-      }
-      if (!grew) return;
-      frontier.swap(reached);
-    }
-  }
-
-  /// Each city's kNearest first cities reached by a breadth-first search
-  /// from it, in the order the search reaches them.
-  void list_nearest(const std::vector<int>& adjacency) {
-    near_.assign(static_cast<std::size_t>(n_) * kNearest, -1);
-    std::vector<int> stamp(static_cast<std::size_t>(n_), -1);
-    std::array<int, kNearest + 1> queue{};
-    for (int source = 0; source < n_; ++source) {
-      int* listed = &near_[static_cast<std::size_t>(source) * kNearest];
-      std::size_t tail = 0;
-      queue[tail++] = source;
-      stamp[static_cast<std::size_t>(source)] = source;
-      for (std::size_t h = 0; h < tail && tail < queue.size(); ++h) {
-        const int* around = &adjacency[static_cast<std::size_t>(queue[h]) * 4];
-        for (int k = 0; k < 4 && around[k] < n_ && tail < queue.size(); ++k) {
-          const auto j = static_cast<std::size_t>(around[k]);
-          if (stamp[j] == source) continue;
-          stamp[j] = source;
-          listed[tail - 1] = around[k];
-          queue[tail++] = around[k];
-        }
-      }
-    }
-  }
-
   void insert_cheapest(int city) {
     const int count = static_cast<int>(order_.size());
     int best_after = count - 1;
@@ -403,7 +573,7 @@ class WalkPolisher {
     }
   }
 
-  const int* near(int city) const { return &near_[static_cast<std::size_t>(city) * kNearest]; }
+  const int* near(int city) const { return near_ + static_cast<std::size_t>(city) * kNearest; }
 
   /// The best 2-opt or Or-opt move that removes the link from position i
   /// to i + 1, with partners among the near cities of its two ends.
@@ -503,8 +673,9 @@ class WalkPolisher {
   const LocalArea& area_;
   int n_;
   std::vector<int> city_of_;
-  std::vector<std::uint16_t> dist_;
-  std::vector<int> near_;
+  std::shared_ptr<const DistanceTable> table_;
+  const std::uint16_t* dist_ = nullptr;  ///< table_'s distances
+  const int* near_ = nullptr;            ///< table_'s nearest cities
   std::vector<int> order_;
   std::vector<int> pos_;
   std::vector<int> links_;    ///< links_[k]: distance from position k's city to k + 1's
@@ -517,11 +688,58 @@ class WalkPolisher {
 
 }  // namespace
 
-std::vector<int> polish_walk(const LocalArea& area, const std::vector<int>& walk,
-                             const PolishEffort& effort) {
+std::shared_ptr<const DistanceTable> DistanceCache::find(const std::vector<std::int64_t>& cells) {
+  for (auto it = tables_.begin(); it != tables_.end(); ++it) {
+    if ((*it)->cells != cells) continue;
+    std::shared_ptr<const DistanceTable> hit = *it;
+    ++counts_.found;
+    // The most recently asked for are kept longest.
+    tables_.erase(it);
+    tables_.push_back(hit);
+    return hit;
+  }
+  return nullptr;
+}
+
+std::shared_ptr<const DistanceTable> DistanceCache::subset_of(const std::vector<std::int64_t>& cells,
+                                                              std::size_t most_missing) const {
+  std::shared_ptr<const DistanceTable> best;
+  for (const auto& table : tables_) {
+    const std::size_t size = table->cells.size();
+    if (size >= cells.size() || size + most_missing < cells.size()) continue;
+    if (best != nullptr && size <= best->cells.size()) continue;
+    if (std::includes(cells.begin(), cells.end(), table->cells.begin(), table->cells.end())) best = table;
+  }
+  return best;
+}
+
+std::shared_ptr<const DistanceTable> DistanceCache::superset_of(const std::vector<std::int64_t>& cells,
+                                                                std::size_t most_extra) const {
+  std::shared_ptr<const DistanceTable> best;
+  for (const auto& table : tables_) {
+    const std::size_t size = table->cells.size();
+    if (size <= cells.size() || size > cells.size() + most_extra) continue;
+    if (best != nullptr && size >= best->cells.size()) continue;
+    if (std::includes(table->cells.begin(), table->cells.end(), cells.begin(), cells.end())) best = table;
+  }
+  return best;
+}
+
+void DistanceCache::keep(std::shared_ptr<const DistanceTable> table, bool derived) {
+  ++(derived ? counts_.derived : counts_.measured);
+  bytes_ += table->dist.size() * sizeof(std::uint16_t);
+  tables_.push_back(std::move(table));
+  while (tables_.size() > 1 && (bytes_ > max_bytes_ || tables_.size() > kMostTables)) {
+    bytes_ -= tables_.front()->dist.size() * sizeof(std::uint16_t);
+    tables_.pop_front();
+  }
+}
+
+std::vector<int> polish_walk(const LocalArea& area, const std::vector<int>& walk, const PolishEffort& effort,
+                             DistanceCache* tables) {
   const int n = static_cast<int>(area.cells.size());
   if (n < 3 || n > kMaxPolishCells || walk.empty() || walk.front() != area.start) return walk;
-  WalkPolisher polisher(area);
+  WalkPolisher polisher(area, tables);
   if (!polisher.connected() || !polisher.take(walk, false)) return walk;
   polisher.search(effort);
   if (polisher.length() >= static_cast<int>(walk.size())) return walk;
@@ -529,11 +747,11 @@ std::vector<int> polish_walk(const LocalArea& area, const std::vector<int>& walk
 }
 
 std::vector<int> repair_walk(const LocalArea& area, const std::vector<int>& cells_in_order,
-                             const PolishEffort& effort) {
+                             const PolishEffort& effort, DistanceCache* tables) {
   const int n = static_cast<int>(area.cells.size());
   if (n > kMaxPolishCells) return {};
   if (n == 1) return {area.start};
-  WalkPolisher polisher(area);
+  WalkPolisher polisher(area, tables);
   if (!polisher.connected()) return {};
   polisher.take(cells_in_order, true);
   polisher.search(effort);

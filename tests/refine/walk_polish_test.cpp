@@ -190,6 +190,141 @@ TEST(RepairWalk, InsertsCellsTheOldWalkNeverSaw) {
   expect_covering_walk(area, repaired, "from the start alone");
 }
 
+/// The first `count` cells of a breadth-first walk of the largest region
+/// of a seeded random grid (a connected area), cropped from that grid.
+LocalArea breadth_first_part(const Grid& grid, const std::vector<int>& order, std::size_t count) {
+  std::vector<int> cells(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(count));
+  std::sort(cells.begin(), cells.end());
+  return crop(grid, cells, order.front(), 0, 0);
+}
+
+std::vector<std::int64_t> cache_key(const LocalArea& area) {
+  std::vector<std::int64_t> key;
+  for (int c : area.cells) {
+    const Cell g = area.to_global(area.grid.cell(c));
+    key.push_back(static_cast<std::int64_t>(g.row) * (std::int64_t{1} << 32) + g.col);
+  }
+  return key;
+}
+
+// A table extended from a kept one (the area gained 1 to 8 cells) holds
+// exactly the distances and near lists of one measured from scratch, and
+// the walks polished with either are the same; an area asked for again
+// gets the kept table itself.
+TEST(DistanceCache, ExtendedTablesEqualTablesFromScratch) {
+  int extended = 0;
+  for (std::uint64_t seed = 1; seed <= 40; ++seed) {
+    std::mt19937_64 rng(seed);
+    const int rows = 8 + static_cast<int>(seed % 13);
+    const int cols = 8 + static_cast<int>(seed % 11);
+    std::vector<bool> obstacle(static_cast<std::size_t>(rows * cols));
+    for (std::size_t i = 0; i < obstacle.size(); ++i) obstacle[i] = static_cast<int>(rng() % 100) < 25;
+    const Grid grid(rows, cols, obstacle);
+    const std::vector<int> order = testing_support::largest_free_region(grid);
+    if (order.size() < 20) continue;
+    const std::size_t gained = 1 + seed % 8;
+    const LocalArea before = breadth_first_part(grid, order, order.size() - gained);
+    const LocalArea after = breadth_first_part(grid, order, order.size());
+    const std::string label = "seed " + std::to_string(seed);
+
+    refine_detail::DistanceCache kept;
+    polish_walk(before, breadth_first_walk(before), PolishEffort{5, seed, 0}, &kept);
+    const std::vector<int> with_kept =
+        polish_walk(after, breadth_first_walk(after), PolishEffort{20, seed, 0}, &kept);
+    refine_detail::DistanceCache fresh;
+    const std::vector<int> from_scratch =
+        polish_walk(after, breadth_first_walk(after), PolishEffort{20, seed, 0}, &fresh);
+    EXPECT_EQ(with_kept, from_scratch) << label;
+    EXPECT_EQ(with_kept, polish_walk(after, breadth_first_walk(after), PolishEffort{20, seed, 0})) << label;
+
+    const auto extended_table = kept.find(cache_key(after));
+    const auto scratch_table = fresh.find(cache_key(after));
+    ASSERT_NE(extended_table, nullptr) << label;
+    ASSERT_NE(scratch_table, nullptr) << label;
+    EXPECT_EQ(extended_table->dist, scratch_table->dist) << label;
+    EXPECT_EQ(extended_table->near, scratch_table->near) << label;
+    EXPECT_EQ(kept.counts().derived, 1) << label;
+    EXPECT_EQ(fresh.counts().derived, 0) << label;
+    const int found = kept.counts().found;
+    EXPECT_EQ(kept.find(cache_key(after)), extended_table) << label << ": the kept table comes back";
+    EXPECT_EQ(kept.counts().found, found + 1) << label;
+    ++extended;
+  }
+  EXPECT_GE(extended, 30);
+}
+
+// The same for an area that lost 1 to 8 cells since its table was kept:
+// only the sources whose paths the lost cells lengthen are searched
+// again, and the table is the one measured from scratch.
+TEST(DistanceCache, ShrunkTablesEqualTablesFromScratch) {
+  int shrunk = 0;
+  for (std::uint64_t seed = 1; seed <= 40; ++seed) {
+    std::mt19937_64 rng(seed + 100);
+    const int rows = 8 + static_cast<int>(seed % 13);
+    const int cols = 8 + static_cast<int>(seed % 11);
+    std::vector<bool> obstacle(static_cast<std::size_t>(rows * cols));
+    for (std::size_t i = 0; i < obstacle.size(); ++i) obstacle[i] = static_cast<int>(rng() % 100) < 25;
+    const Grid grid(rows, cols, obstacle);
+    const std::vector<int> order = testing_support::largest_free_region(grid);
+    if (order.size() < 20) continue;
+    const std::size_t lost = 1 + seed % 8;
+    const LocalArea before = breadth_first_part(grid, order, order.size());
+    const LocalArea after = breadth_first_part(grid, order, order.size() - lost);
+    const std::string label = "seed " + std::to_string(seed);
+
+    refine_detail::DistanceCache kept;
+    polish_walk(before, breadth_first_walk(before), PolishEffort{5, seed, 0}, &kept);
+    const std::vector<int> with_kept =
+        polish_walk(after, breadth_first_walk(after), PolishEffort{20, seed, 0}, &kept);
+    refine_detail::DistanceCache fresh;
+    const std::vector<int> from_scratch =
+        polish_walk(after, breadth_first_walk(after), PolishEffort{20, seed, 0}, &fresh);
+    EXPECT_EQ(with_kept, from_scratch) << label;
+    EXPECT_EQ(kept.counts().derived, 1) << label;
+    const auto shrunk_table = kept.find(cache_key(after));
+    const auto scratch_table = fresh.find(cache_key(after));
+    ASSERT_NE(shrunk_table, nullptr) << label;
+    ASSERT_NE(scratch_table, nullptr) << label;
+    EXPECT_EQ(shrunk_table->dist, scratch_table->dist) << label;
+    EXPECT_EQ(shrunk_table->near, scratch_table->near) << label;
+    ++shrunk;
+  }
+  EXPECT_GE(shrunk, 30);
+}
+
+// A cell gone from the middle of a corridor cuts the area in two: the
+// kept table cannot be shrunk to it, and the polish leaves the walk as it
+// would without a cache.
+TEST(DistanceCache, AnAreaCutInTwoIsNotShrunkInto) {
+  const Grid grid(1, 9, std::vector<bool>(9, false));
+  std::vector<int> all(9);
+  for (int i = 0; i < 9; ++i) all[static_cast<std::size_t>(i)] = i;
+  const LocalArea corridor = crop(grid, all, 0, 0, 0);
+  refine_detail::DistanceCache kept;
+  polish_walk(corridor, all, PolishEffort{5, 1, 0}, &kept);
+  ASSERT_EQ(kept.counts().measured, 1);
+  std::vector<int> cut = all;
+  cut.erase(cut.begin() + 4);
+  const LocalArea two_parts = crop(grid, cut, 0, 0, 0);
+  const std::vector<int> walk = {0, 1, 2, 3};
+  EXPECT_EQ(polish_walk(two_parts, walk, PolishEffort{5, 1, 0}, &kept), walk);
+  EXPECT_EQ(refine_detail::repair_walk(two_parts, walk, PolishEffort{5, 1, 0}, &kept), std::vector<int>{});
+  EXPECT_EQ(kept.counts().derived, 0);
+  EXPECT_EQ(kept.find(cache_key(two_parts)), nullptr);
+}
+
+TEST(DistanceCache, KeepsNoMoreThanItsBytes) {
+  const LocalArea area = random_area(2, 20, 20, 10);
+  const std::size_t table_bytes = area.cells.size() * area.cells.size() * sizeof(std::uint16_t);
+  refine_detail::DistanceCache cache(table_bytes);
+  polish_walk(area, breadth_first_walk(area), PolishEffort{0, 1, 0}, &cache);
+  ASSERT_NE(cache.find(cache_key(area)), nullptr);
+  const LocalArea other = random_area(3, 20, 20, 10);
+  polish_walk(other, breadth_first_walk(other), PolishEffort{0, 1, 0}, &cache);
+  EXPECT_NE(cache.find(cache_key(other)), nullptr);
+  EXPECT_EQ(cache.find(cache_key(area)), nullptr) << "the older table made way";
+}
+
 // Crop keeps the area as the local grid's free cells, listed ascending and
 // with the start in place, whatever the padding and the order the cells
 // come in (it sorts only when they are not ascending already).
