@@ -5,6 +5,7 @@
 #include <bit>
 #include <limits>
 #include <memory>
+#include <utility>
 
 namespace gridsweep::refine_detail {
 
@@ -160,6 +161,29 @@ bool search_from(const std::vector<int>& adjacency, int source, std::uint16_t* r
   return static_cast<int>(queue.size()) == n;
 }
 
+/// A stretch of a table row copied into another table's row: `length`
+/// cities from `from` on there go to `to` on here.
+struct Run {
+  std::size_t from;
+  std::size_t to;
+  std::size_t length;
+};
+
+/// The runs of consecutive cities of `at` (city there -> city here,
+/// ascending), so that rows are copied a stretch at a time.
+std::vector<Run> runs_of(const std::vector<std::size_t>& at) {
+  std::vector<Run> runs;
+  for (std::size_t k = 0; k < at.size(); ++k) {
+    if (runs.empty() || runs.back().to + runs.back().length != at[k]) runs.push_back({k, at[k], 0});
+    ++runs.back().length;
+  }
+  return runs;
+}
+
+void copy_runs(const std::vector<Run>& runs, const std::uint16_t* from, std::uint16_t* to) {
+  for (const Run& run : runs) std::copy_n(from + run.from, run.length, to + run.to);
+}
+
 /// The distances of `key`'s area from those of `base`, a connected area
 /// of fewer of its cells: a shortest path that uses a new cell m is as
 /// long as a path to m and one from m, so searches from the new cells and
@@ -190,18 +214,19 @@ bool extend_table(const DistanceTable& base, const std::vector<std::int64_t>& ke
     for (std::size_t x = 0; x < n; ++x)
       out[x * n + static_cast<std::size_t>(m)] = out[static_cast<std::size_t>(m) * n + x];
   }
-  for (std::size_t i = 0; i < n0; ++i) {
-    const std::uint16_t* from = &base.dist[i * n0];
-    std::uint16_t* to = &out[old_at[i] * n];
-    for (std::size_t k = 0; k < n0; ++k) to[old_at[k]] = from[k];
-  }
+  const std::vector<Run> runs = runs_of(old_at);
+  for (std::size_t i = 0; i < n0; ++i) copy_runs(runs, &base.dist[i * n0], &out[old_at[i] * n]);
   for (int m : fresh) {
     const std::uint16_t* via = &out[static_cast<std::size_t>(m) * n];
     for (std::size_t i = 0; i < n0; ++i) {
       std::uint16_t* row = &out[old_at[i] * n];
-      const int to_m = row[static_cast<std::size_t>(m)];
-      for (std::size_t v = 0; v < n; ++v)
-        row[v] = static_cast<std::uint16_t>(std::min<int>(row[v], to_m + via[v]));
+      const std::uint16_t to_m = row[static_cast<std::size_t>(m)];
+      // Sums stay far below 2^16 (a table holds at most kMaxPolishCells
+      // cities), and the plain form lets the compiler vectorise the loop.
+      for (std::size_t v = 0; v < n; ++v) {
+        const auto through = static_cast<std::uint16_t>(to_m + via[v]);
+        row[v] = through < row[v] ? through : row[v];
+      }
     }
   }
   dist = std::move(out);
@@ -238,6 +263,9 @@ bool shrink_table(const DistanceTable& base, const std::vector<std::int64_t>& ke
   }
   std::vector<std::uint16_t> out(n * n, kUnreached);
   std::vector<int> queue;
+  // Rows are copied from base's: the runs of old_of, read the other way.
+  std::vector<Run> runs = runs_of(old_of);
+  for (Run& run : runs) std::swap(run.from, run.to);
   for (std::size_t u = 0; u < n; ++u) {
     const std::uint16_t* from = &base.dist[old_of[u] * n0];
     std::uint16_t* row = &out[u * n];
@@ -255,7 +283,7 @@ bool shrink_table(const DistanceTable& base, const std::vector<std::int64_t>& ke
       }
     }
     if (!lengthens) {
-      for (std::size_t v = 0; v < n; ++v) row[v] = from[old_of[v]];
+      copy_runs(runs, from, row);
     } else if (!search_from(adjacency, static_cast<int>(u), row, queue)) {
       return false;
     }
