@@ -207,89 +207,78 @@ std::vector<std::int64_t> cache_key(const LocalArea& area) {
   return key;
 }
 
+/// A seeded random map and its largest region in breadth-first order, so
+/// that the region's prefixes are connected areas (none when it is small).
+struct Region {
+  Grid grid;
+  std::vector<int> order;
+};
+
+Region random_region(std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  const int rows = 8 + static_cast<int>(seed % 13);
+  const int cols = 8 + static_cast<int>(seed % 11);
+  std::vector<bool> obstacle(static_cast<std::size_t>(rows * cols));
+  for (std::size_t i = 0; i < obstacle.size(); ++i) obstacle[i] = static_cast<int>(rng() % 100) < 25;
+  Region region{Grid(rows, cols, obstacle), {}};
+  region.order = testing_support::largest_free_region(region.grid);
+  if (region.order.size() < 20) region.order.clear();
+  return region;
+}
+
+/// `after` polished with a cache that kept `before`'s table, and with an
+/// empty one: the same walk and exactly the same table, the first derived.
+void expect_derived_as_from_scratch(const LocalArea& before, const LocalArea& after, std::uint64_t seed) {
+  const std::string label = "seed " + std::to_string(seed);
+  refine_detail::DistanceCache kept;
+  polish_walk(before, breadth_first_walk(before), PolishEffort{5, seed, 0}, &kept);
+  const std::vector<int> with_kept =
+      polish_walk(after, breadth_first_walk(after), PolishEffort{20, seed, 0}, &kept);
+  refine_detail::DistanceCache fresh;
+  EXPECT_EQ(with_kept, polish_walk(after, breadth_first_walk(after), PolishEffort{20, seed, 0}, &fresh))
+      << label;
+  EXPECT_EQ(with_kept, polish_walk(after, breadth_first_walk(after), PolishEffort{20, seed, 0})) << label;
+  EXPECT_EQ(kept.counts().derived, 1) << label;
+  EXPECT_EQ(fresh.counts().derived, 0) << label;
+  const auto derived = kept.find(cache_key(after));
+  const auto scratch = fresh.find(cache_key(after));
+  ASSERT_NE(derived, nullptr) << label;
+  ASSERT_NE(scratch, nullptr) << label;
+  EXPECT_EQ(derived->dist, scratch->dist) << label;
+  EXPECT_EQ(derived->near, scratch->near) << label;
+  const int found = kept.counts().found;
+  EXPECT_EQ(kept.find(cache_key(after)), derived) << label << ": the kept table comes back";
+  EXPECT_EQ(kept.counts().found, found + 1) << label;
+}
+
 // A table extended from a kept one (the area gained 1 to 8 cells) holds
-// exactly the distances and near lists of one measured from scratch, and
-// the walks polished with either are the same; an area asked for again
-// gets the kept table itself.
+// exactly the distances and near lists of one measured from scratch.
 TEST(DistanceCache, ExtendedTablesEqualTablesFromScratch) {
-  int extended = 0;
+  int areas = 0;
   for (std::uint64_t seed = 1; seed <= 40; ++seed) {
-    std::mt19937_64 rng(seed);
-    const int rows = 8 + static_cast<int>(seed % 13);
-    const int cols = 8 + static_cast<int>(seed % 11);
-    std::vector<bool> obstacle(static_cast<std::size_t>(rows * cols));
-    for (std::size_t i = 0; i < obstacle.size(); ++i) obstacle[i] = static_cast<int>(rng() % 100) < 25;
-    const Grid grid(rows, cols, obstacle);
-    const std::vector<int> order = testing_support::largest_free_region(grid);
-    if (order.size() < 20) continue;
+    const Region r = random_region(seed);
+    if (r.order.empty()) continue;
     const std::size_t gained = 1 + seed % 8;
-    const LocalArea before = breadth_first_part(grid, order, order.size() - gained);
-    const LocalArea after = breadth_first_part(grid, order, order.size());
-    const std::string label = "seed " + std::to_string(seed);
-
-    refine_detail::DistanceCache kept;
-    polish_walk(before, breadth_first_walk(before), PolishEffort{5, seed, 0}, &kept);
-    const std::vector<int> with_kept =
-        polish_walk(after, breadth_first_walk(after), PolishEffort{20, seed, 0}, &kept);
-    refine_detail::DistanceCache fresh;
-    const std::vector<int> from_scratch =
-        polish_walk(after, breadth_first_walk(after), PolishEffort{20, seed, 0}, &fresh);
-    EXPECT_EQ(with_kept, from_scratch) << label;
-    EXPECT_EQ(with_kept, polish_walk(after, breadth_first_walk(after), PolishEffort{20, seed, 0})) << label;
-
-    const auto extended_table = kept.find(cache_key(after));
-    const auto scratch_table = fresh.find(cache_key(after));
-    ASSERT_NE(extended_table, nullptr) << label;
-    ASSERT_NE(scratch_table, nullptr) << label;
-    EXPECT_EQ(extended_table->dist, scratch_table->dist) << label;
-    EXPECT_EQ(extended_table->near, scratch_table->near) << label;
-    EXPECT_EQ(kept.counts().derived, 1) << label;
-    EXPECT_EQ(fresh.counts().derived, 0) << label;
-    const int found = kept.counts().found;
-    EXPECT_EQ(kept.find(cache_key(after)), extended_table) << label << ": the kept table comes back";
-    EXPECT_EQ(kept.counts().found, found + 1) << label;
-    ++extended;
+    expect_derived_as_from_scratch(breadth_first_part(r.grid, r.order, r.order.size() - gained),
+                                   breadth_first_part(r.grid, r.order, r.order.size()), seed);
+    ++areas;
   }
-  EXPECT_GE(extended, 30);
+  EXPECT_GE(areas, 30);
 }
 
 // The same for an area that lost 1 to 8 cells since its table was kept:
-// only the sources whose paths the lost cells lengthen are searched
-// again, and the table is the one measured from scratch.
+// only the sources whose paths the lost cells lengthen are searched again.
 TEST(DistanceCache, ShrunkTablesEqualTablesFromScratch) {
-  int shrunk = 0;
-  for (std::uint64_t seed = 1; seed <= 40; ++seed) {
-    std::mt19937_64 rng(seed + 100);
-    const int rows = 8 + static_cast<int>(seed % 13);
-    const int cols = 8 + static_cast<int>(seed % 11);
-    std::vector<bool> obstacle(static_cast<std::size_t>(rows * cols));
-    for (std::size_t i = 0; i < obstacle.size(); ++i) obstacle[i] = static_cast<int>(rng() % 100) < 25;
-    const Grid grid(rows, cols, obstacle);
-    const std::vector<int> order = testing_support::largest_free_region(grid);
-    if (order.size() < 20) continue;
+  int areas = 0;
+  for (std::uint64_t seed = 101; seed <= 140; ++seed) {
+    const Region r = random_region(seed);
+    if (r.order.empty()) continue;
     const std::size_t lost = 1 + seed % 8;
-    const LocalArea before = breadth_first_part(grid, order, order.size());
-    const LocalArea after = breadth_first_part(grid, order, order.size() - lost);
-    const std::string label = "seed " + std::to_string(seed);
-
-    refine_detail::DistanceCache kept;
-    polish_walk(before, breadth_first_walk(before), PolishEffort{5, seed, 0}, &kept);
-    const std::vector<int> with_kept =
-        polish_walk(after, breadth_first_walk(after), PolishEffort{20, seed, 0}, &kept);
-    refine_detail::DistanceCache fresh;
-    const std::vector<int> from_scratch =
-        polish_walk(after, breadth_first_walk(after), PolishEffort{20, seed, 0}, &fresh);
-    EXPECT_EQ(with_kept, from_scratch) << label;
-    EXPECT_EQ(kept.counts().derived, 1) << label;
-    const auto shrunk_table = kept.find(cache_key(after));
-    const auto scratch_table = fresh.find(cache_key(after));
-    ASSERT_NE(shrunk_table, nullptr) << label;
-    ASSERT_NE(scratch_table, nullptr) << label;
-    EXPECT_EQ(shrunk_table->dist, scratch_table->dist) << label;
-    EXPECT_EQ(shrunk_table->near, scratch_table->near) << label;
-    ++shrunk;
+    expect_derived_as_from_scratch(breadth_first_part(r.grid, r.order, r.order.size()),
+                                   breadth_first_part(r.grid, r.order, r.order.size() - lost), seed);
+    ++areas;
   }
-  EXPECT_GE(shrunk, 30);
+  EXPECT_GE(areas, 30);
 }
 
 // A cell gone from the middle of a corridor cuts the area in two: the
