@@ -332,10 +332,6 @@ void for_each_candidate(const Grid& grid, const std::vector<int>& cells, int sta
   }
 }
 
-}  // namespace
-
-namespace {
-
 /// The best candidate so far of plan_area_path, and how it is weighed.
 struct BestPath {
   CoveragePath path;

@@ -835,8 +835,7 @@ class Refiner {
   /// random boundary cell, or a band along the whole boundary; whole
   /// blocks when the search keeps blocks whole), never a's start, plus
   /// whatever of a that would cut off from its start; none when a has no
-  /// cell to give.
-  /// The move's cells only; price() plans its paths.
+  /// cell to give. The move's cells only: price() plans its paths.
   std::optional<Move> propose(const State& s, int a, int b, int k, bool blob) {
     int taken = 0;
     std::vector<int> moved = pick_cells(s, a, b, k, blob, taken);
