@@ -18,6 +18,7 @@
 #include "core/partition/rpep.hpp"
 #include "core/partition/voronoi.hpp"
 #include "core/planner.hpp"
+#include "core/refine/distance_table.hpp"
 
 namespace {
 
@@ -168,6 +169,69 @@ void bm_pipeline(benchmark::State& state) {
   label(state, problem);
 }
 
+/// The free cells of the 40x40 map in breadth-first order from its centre:
+/// every prefix is a connected sub-area.
+std::vector<int> breadth_first_from_centre() {
+  const Grid& grid = cached_problem(40, 4).grid();
+  const int centre = 20 * 40 + 20;
+  std::vector<int> out{centre};
+  std::vector<bool> seen(static_cast<std::size_t>(grid.size()), false);
+  seen[static_cast<std::size_t>(centre)] = true;
+  std::array<int, 4> next{};
+  for (std::size_t head = 0; head < out.size(); ++head) {
+    const int count = grid.free_neighbours(out[head], next);
+    for (int k = 0; k < count; ++k) {
+      const auto cell = static_cast<std::size_t>(next[static_cast<std::size_t>(k)]);
+      if (seen[cell]) continue;
+      seen[cell] = true;
+      out.push_back(static_cast<int>(cell));
+    }
+  }
+  return out;
+}
+
+const std::vector<int>& centre_order() {
+  static const std::vector<int> kOrder = breadth_first_from_centre();
+  return kOrder;
+}
+
+gridsweep::refine_detail::LocalArea centre_area(int cells) {
+  std::vector<int> area(centre_order().begin(), centre_order().begin() + cells);
+  std::sort(area.begin(), area.end());
+  return gridsweep::refine_detail::crop(cached_problem(40, 4).grid(), area, centre_order().front(), 0, 0);
+}
+
+std::vector<int> city_of(const gridsweep::refine_detail::LocalArea& area) {
+  std::vector<int> city(static_cast<std::size_t>(area.grid.size()), -1);
+  for (std::size_t k = 0; k < area.cells.size(); ++k)
+    city[static_cast<std::size_t>(area.cells[k])] = static_cast<int>(k);
+  return city;
+}
+
+// The distance table a polish starts with, for a sub-area of the 40x40 map
+// (its first `cells` cells from the centre): measured from scratch (way 0),
+// extended from the kept table of 4 cells fewer (1), or shrunk from that of
+// 4 cells more (2), as the refinement's round on polished paths asks.
+void bm_distance_table(benchmark::State& state) {
+  using gridsweep::refine_detail::DistanceCache;
+  const int cells = static_cast<int>(state.range(0));
+  const int way = static_cast<int>(state.range(1));
+  const gridsweep::refine_detail::LocalArea area = centre_area(cells);
+  const std::vector<int> cities = city_of(area);
+  DistanceCache kept;
+  if (way > 0) {
+    const gridsweep::refine_detail::LocalArea other = centre_area(way == 1 ? cells - 4 : cells + 4);
+    gridsweep::refine_detail::distance_table(other, city_of(other), &kept);
+  }
+  for (auto _ : state) {
+    // A copy each time, so that the table is derived anew, not found.
+    DistanceCache tables = kept;
+    benchmark::DoNotOptimize(
+        gridsweep::refine_detail::distance_table(area, cities, way > 0 ? &tables : nullptr));
+  }
+  state.counters["cells"] = cells;
+}
+
 // Map size and robots grow together, as in the suite's maps; the 256x256
 // rows with 4 and 64 robots show the effect of robots alone.
 void scaling(benchmark::internal::Benchmark* bench) {
@@ -184,6 +248,10 @@ BENCHMARK(bm_rpep)->Apply(scaling);
 BENCHMARK(bm_redistribute)->Apply(scaling);
 BENCHMARK(bm_istc)->Apply(scaling);
 BENCHMARK(bm_pipeline)->Apply(scaling);
+BENCHMARK(bm_distance_table)
+    ->ArgNames({"cells", "way"})
+    ->ArgsProduct({{250, 360}, {0, 1, 2}})
+    ->Unit(benchmark::kMicrosecond);
 // DARP's cost is iterations x cells x robots; beyond 128x128 one call runs
 // for minutes, which the suite shows against its timeout instead.
 BENCHMARK(bm_darp)
