@@ -102,7 +102,11 @@ class WalkPolisher {
       const int p = position(city);
       for (const int i : {p - 1, p}) {
         if (i < 0 || i + 1 >= n_ || link(i) <= 1) continue;
+        // Neighbouring cities wake together and share a link: looked at
+        // once while the tour stays as it is, it gains nothing again.
+        if (unchanged_since_[static_cast<std::size_t>(i)] == tour_version_) continue;
         const TourMove move = best_move_at(i);
+        unchanged_since_[static_cast<std::size_t>(i)] = tour_version_;
         if (move.delta < 0) {
           wake_ends_of(move);
           apply(move);
@@ -229,6 +233,8 @@ class WalkPolisher {
   }
 
   void reindex() {
+    ++tour_version_;
+    unchanged_since_.assign(static_cast<std::size_t>(n_), -1);
     pos_.resize(static_cast<std::size_t>(n_));
     links_.assign(static_cast<std::size_t>(n_), 0);
     cost_ = 0;
@@ -244,6 +250,7 @@ class WalkPolisher {
   /// After positions from..to changed: their cities' positions, and the
   /// links into and out of them.
   void reindex(int from, int to) {
+    ++tour_version_;
     for (int k = from; k <= to; ++k) pos_[static_cast<std::size_t>(at(k))] = k;
     for (int k = std::max(from - 1, 0); k <= std::min(to, n_ - 2); ++k)
       links_[static_cast<std::size_t>(k)] = d(at(k), at(k + 1));
@@ -334,7 +341,8 @@ class WalkPolisher {
         if (can_gain(after_link, best)) {
           for (int m = 0; m < kNearCities && near(b)[m] >= 0; ++m)
             shifts_next_to(best, after_link, near(b)[m]);
-          for (int m = 0; m < kNearCities && near(at(i + len))[m] >= 0; ++m)
+          // A stretch of one city ends at b: its near cities were just tried.
+          for (int m = 0; len > 1 && m < kNearCities && near(at(i + len))[m] >= 0; ++m)
             shifts_next_to(best, after_link, near(at(i + len))[m]);
         }
       }
@@ -422,6 +430,10 @@ class WalkPolisher {
   int touched_from_ = 0;  ///< the stretch of positions changed since the last kick began
   int touched_to_ = -1;
   int cost_ = 0;
+  /// Changes of the tour so far, and per link position the count at which
+  /// best_move_at last found nothing there.
+  long long tour_version_ = 0;
+  std::vector<long long> unchanged_since_;
 };
 
 }  // namespace
