@@ -26,7 +26,9 @@ using gridsweep::Grid;
 using gridsweep::Partition;
 using gridsweep::Problem;
 
-std::vector<bool> component_of(const Grid& grid, int from) {
+/// The free cells 4-connected to `from`, in breadth-first order: every
+/// prefix is a connected area.
+std::vector<int> breadth_first_order(const Grid& grid, int from) {
   std::vector<bool> seen(static_cast<std::size_t>(grid.size()), false);
   std::vector<int> queue{from};
   seen[static_cast<std::size_t>(from)] = true;
@@ -40,6 +42,12 @@ std::vector<bool> component_of(const Grid& grid, int from) {
       queue.push_back(static_cast<int>(cell));
     }
   }
+  return queue;
+}
+
+std::vector<bool> component_of(const Grid& grid, int from) {
+  std::vector<bool> seen(static_cast<std::size_t>(grid.size()), false);
+  for (int cell : breadth_first_order(grid, from)) seen[static_cast<std::size_t>(cell)] = true;
   return seen;
 }
 
@@ -169,29 +177,10 @@ void bm_pipeline(benchmark::State& state) {
   label(state, problem);
 }
 
-/// The free cells of the 40x40 map in breadth-first order from its centre:
-/// every prefix is a connected sub-area.
-std::vector<int> breadth_first_from_centre() {
-  const Grid& grid = cached_problem(40, 4).grid();
-  const int centre = 20 * 40 + 20;
-  std::vector<int> out{centre};
-  std::vector<bool> seen(static_cast<std::size_t>(grid.size()), false);
-  seen[static_cast<std::size_t>(centre)] = true;
-  std::array<int, 4> next{};
-  for (std::size_t head = 0; head < out.size(); ++head) {
-    const int count = grid.free_neighbours(out[head], next);
-    for (int k = 0; k < count; ++k) {
-      const auto cell = static_cast<std::size_t>(next[static_cast<std::size_t>(k)]);
-      if (seen[cell]) continue;
-      seen[cell] = true;
-      out.push_back(static_cast<int>(cell));
-    }
-  }
-  return out;
-}
-
 const std::vector<int>& centre_order() {
-  static const std::vector<int> kOrder = breadth_first_from_centre();
+  // Breadth-first from the centre of the 40x40 map, so that every prefix
+  // is a connected sub-area.
+  static const std::vector<int> kOrder = breadth_first_order(cached_problem(40, 4).grid(), 20 * 40 + 20);
   return kOrder;
 }
 
