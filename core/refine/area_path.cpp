@@ -385,14 +385,19 @@ CoveragePath plan_area_path(const Grid& grid, const std::vector<int>& cells, int
   return std::move(best.path);
 }
 
+const PathChoice* best_choice(const std::vector<PathChoice>& weighed, double turns_within) {
+  const PathChoice* pick = nullptr;
+  for (const PathChoice& choice : weighed) {
+    if (pick == nullptr || better_within(choice.cost, pick->cost, turns_within)) pick = &choice;
+  }
+  return pick;
+}
+
 CoveragePath plan_area_path_from(const Grid& grid, const std::vector<int>& cells, int start, double turn_cost,
                                  double speed, const PathEffort& effort,
                                  const std::vector<PathChoice>& weighed, PathVariant* chosen,
                                  DistanceCache* tables) {
-  const PathChoice* pick = nullptr;
-  for (const PathChoice& choice : weighed) {
-    if (pick == nullptr || better_within(choice.cost, pick->cost, effort.turns_within)) pick = &choice;
-  }
+  const PathChoice* pick = best_choice(weighed, effort.turns_within);
   BestPath best;
   if (pick != nullptr) best = {rebuilt_area_path(grid, cells, start, *pick), pick->cost, pick->variant};
   best.polish(grid, cells, start, turn_cost, speed, effort, tables);

@@ -70,6 +70,10 @@ CoveragePath plan_area_path(const Grid& grid, const std::vector<int>& cells, int
                             double speed, const PathEffort& effort = {}, PathVariant* chosen = nullptr,
                             std::vector<PathChoice>* weighed = nullptr, DistanceCache* tables = nullptr);
 
+/// The candidate plan_area_path keeps among `weighed` (the first that no
+/// later one beats by better_within at `turns_within`); null when empty.
+const PathChoice* best_choice(const std::vector<PathChoice>& weighed, double turns_within);
+
 /// plan_area_path's answer at `effort` from `weighed`, the candidates a
 /// call for these very cells weighed at the same variants and walks (its
 /// other fields may differ): the best of them is rebuilt and polished as

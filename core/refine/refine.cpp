@@ -402,21 +402,19 @@ class Refiner {
     }
   }
 
-  /// replan() at the same effort as the finishing re-plan but another
-  /// turns_within, answered from the candidates that re-plan weighed when
-  /// r's cells are still the ones it planned: the same choice, with one
-  /// candidate planned instead of all of them (on 512x512 with 64 robots
-  /// the fewest-turns pass cost half a second). False when it cannot.
-  bool replan_from_weighed(State& s, int r, double turns_within) {
+  /// replan() without a polish, answered from the candidates the
+  /// finishing re-plan weighed when they are those `effort` would weigh
+  /// (weighed_for): the same choice, with one candidate planned instead of
+  /// all of them (on 512x512 with 64 robots the fewest-turns pass cost half
+  /// a second). False when it cannot.
+  bool replan_from_weighed(State& s, int r, const PathEffort& effort) {
     const auto i = static_cast<std::size_t>(r);
-    if (i >= weighed_.size() || weighed_[i].empty() || weighed_cells_[i] != s.cells[i]) return false;
+    const std::vector<PathChoice>* candidates = weighed_for(r, s.cells[i], effort);
+    if (candidates == nullptr) return false;
     ++stats_.iterations;
-    const PathChoice* best = nullptr;
-    for (const PathChoice& choice : weighed_[i]) {
-      if (best == nullptr || better_within(choice.cost, best->cost, turns_within)) best = &choice;
-    }
+    const PathChoice* best = refine_detail::best_choice(*candidates, effort.turns_within);
     s.variant[i] = best->variant;
-    if (better_within(best->cost, s.cost[i], turns_within)) {
+    if (better_within(best->cost, s.cost[i], effort.turns_within)) {
       s.paths[i] = refine_detail::rebuilt_area_path(grid_, s.cells[i], problem_.start_index(r), *best);
       s.cost[i] = cost_of(s.paths[i], options_.turn_cost, speed(r));
       ++stats_.accepted;
@@ -477,16 +475,15 @@ class Refiner {
     const double makespan = s.objective();
     for (int r = 0; r < robots(); ++r) {
       if (out_of_budget()) return;
-      const bool polished = polished_[static_cast<std::size_t>(r)] != 0;
-      if (!polished && replan_from_weighed(s, r, makespan)) continue;
-      // A robot whose path only polishing made short enough may find a
-      // walk polished no further than needed, which turns less.
-      replan(s, r,
-             PathEffort{{-1, -1, PathVariant::Kind::kAny},
-                        walks_worth_it(),
-                        makespan,
-                        polished ? kPolishKicks : -1,
-                        polish_seed(r)});
+      PathEffort effort{{-1, -1, PathVariant::Kind::kAny}, walks_worth_it(), makespan, -1, polish_seed(r)};
+      if (polished_[static_cast<std::size_t>(r)] == 0) {
+        if (replan_from_weighed(s, r, effort)) continue;
+      } else {
+        // A robot whose path only polishing made short enough may find a
+        // walk polished no further than needed, which turns less.
+        effort.polish_kicks = kPolishKicks;
+      }
+      replan(s, r, effort);
     }
   }
 
