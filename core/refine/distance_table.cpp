@@ -263,7 +263,7 @@ bool shrink_table(const DistanceTable& base, const std::vector<std::int64_t>& ke
 
 std::shared_ptr<const DistanceTable> distance_table(const LocalArea& area, const std::vector<int>& city_of,
                                                     DistanceCache* tables) {
-  std::vector<std::int64_t> key = tables != nullptr ? table_key(area) : std::vector<std::int64_t>{};
+  std::vector<std::int64_t> key = table_key(area);
   if (tables != nullptr) {
     if (std::shared_ptr<const DistanceTable> kept = tables->find(key)) return kept;
   }
@@ -284,10 +284,7 @@ std::shared_ptr<const DistanceTable> distance_table(const LocalArea& area, const
   }
   table->near = list_nearest(adjacency);
   table->cells = std::move(key);
-  const bool connected =
-      std::find(table->dist.begin(), table->dist.begin() + static_cast<std::ptrdiff_t>(area.cells.size()),
-                kUnreachable) == table->dist.begin() + static_cast<std::ptrdiff_t>(area.cells.size());
-  if (tables != nullptr && connected) tables->keep(table, derived);
+  if (tables != nullptr && table->connected()) tables->keep(table, derived);
   return table;
 }
 

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <deque>
@@ -25,6 +26,12 @@ struct DistanceTable {
   std::vector<std::int64_t> cells;  ///< row * 2^32 + column of each cell, ascending
   std::vector<std::uint16_t> dist;  ///< cells x cells
   std::vector<int> near;            ///< per cell, its nearest cells (-1 past the last)
+
+  /// Whether every cell reaches every other: the first row says.
+  bool connected() const {
+    const auto first_row = dist.begin() + static_cast<std::ptrdiff_t>(cells.size());
+    return std::find(dist.begin(), first_row, kUnreachable) == first_row;
+  }
 };
 
 /// The tables of the sub-areas polished last, for one refinement: the

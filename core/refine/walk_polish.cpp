@@ -58,7 +58,7 @@ class WalkPolisher {
   }
 
   /// Whether every cell can reach every other (the distance table says).
-  bool connected() const { return std::find(dist_, dist_ + n_, kUnreachable) == dist_ + n_; }
+  bool connected() const { return table_->connected(); }
 
   /// The order of first visits of `cells` (local indices; those not in the
   /// area are skipped), the start first; cities it misses are inserted where
