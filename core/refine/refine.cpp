@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdint>
 #include <cstdlib>
 #include <numeric>
 #include <optional>
@@ -12,6 +13,7 @@
 
 #include "core/partition/balanced_voronoi.hpp"
 #include "core/refine/area_path.hpp"
+#include "core/refine/straighten.hpp"
 
 namespace gridsweep {
 
@@ -55,6 +57,10 @@ constexpr int kPolishKicks = 120;
 /// The balancing round on polished paths: moves per robot.
 constexpr int kRebalanceMovesPerRobot = 6;
 constexpr int kRebalanceKicks = 15;
+/// Rewirings straighten may weigh per cell of a path: a bound for paths
+/// of thousands of cells, which need about 30 (blocks-512-64); a 40x40
+/// map's need fewer than 20.
+constexpr std::int64_t kStraightenWorkPerCell = 64;
 /// Caps those moves by the squared cells they polish in all: four robots on
 /// 40x40 get their 24 moves, 32 on den520d (880 cells each) four.
 constexpr double kRebalanceWork = 3.2e6;
@@ -257,6 +263,7 @@ class Refiner {
     polish_latest(best);
     rebalance_polished(best);
     turn_less(best);
+    straighten_paths(best);
     stats_.end_objective = best.objective();
     Plan out = original;
     if (stats_.end_objective > stats_.start_objective + kEps) {  // cannot happen; belt and braces
@@ -484,6 +491,24 @@ class Refiner {
         effort.polish_kicks = kPolishKicks;
       }
       replan(s, r, effort);
+    }
+  }
+
+  /// Last, every path is rewired where that saves turns at the same length
+  /// and cells (straighten): the planners weigh turns only among paths they
+  /// make whole, and a polished walk's order ignores them.
+  void straighten_paths(State& s) {
+    for (int r = 0; r < robots(); ++r) {
+      if (deadline_.passed()) {
+        stats_.stopped_by_time = true;
+        return;
+      }
+      CoveragePath& path = s.paths[static_cast<std::size_t>(r)];
+      const std::int64_t work = kStraightenWorkPerCell * static_cast<std::int64_t>(path.cells.size());
+      const refine_detail::StraightenStats done = refine_detail::straighten(path, work);
+      if (done.moves == 0) continue;
+      stats_.turns_straightened += done.turns_removed;
+      s.cost[static_cast<std::size_t>(r)] = cost_of(path, options_.turn_cost, speed(r));
     }
   }
 

@@ -12,6 +12,7 @@ struct RefineStats {
   int iterations = 0;            ///< re-planned candidates, the unit of refine_iterations
   int accepted = 0;              ///< candidates that replaced the current plan
   bool stopped_by_time = false;  ///< the time limit or deadline ended it, not the budget
+  int turns_straightened = 0;    ///< turns the last pass took out at the same lengths
   double start_objective = 0.0;
   double end_objective = 0.0;
 };

@@ -15,6 +15,7 @@
 #include "core/metrics.hpp"
 #include "core/planner.hpp"
 #include "core/refine/refine.hpp"
+#include "core/refine/straighten.hpp"
 #include "tests/property_count.hpp"
 #include "tests/support/drawn_map.hpp"
 #include "tests/support/map_regions.hpp"
@@ -138,6 +139,22 @@ TEST(RefineBudget, RefineOffGivesThePapersPlan) {
           << "seed " << seed << " robot " << r;
     }
   }
+}
+
+TEST(RefineStraighten, LeavesNoRewiringThatSavesTurns) {
+  int straightened = 0;
+  for (std::uint64_t seed = 1; seed <= 30; ++seed) {
+    const Problem problem = generated(seed);
+    RefineStats stats;
+    const Plan after = refine(problem, plan(problem, unrefined()), PlanOptions{}, Deadline{}, &stats);
+    EXPECT_GE(stats.turns_straightened, 0);
+    straightened += stats.turns_straightened;
+    for (const CoveragePath& path : after.paths) {
+      CoveragePath again = path;
+      EXPECT_EQ(refine_detail::straighten(again, std::int64_t{1} << 40).moves, 0) << "seed " << seed;
+    }
+  }
+  EXPECT_GT(straightened, 0);
 }
 
 TEST(RefineBudget, IterationsStayWithinTheBudget) {
