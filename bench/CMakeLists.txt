@@ -26,5 +26,8 @@ if(BUILD_TESTING)
     add_test(NAME bench_turn_bound COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/turn_bound_test.py)
     set_tests_properties(bench_turn_bound PROPERTIES LABELS bench-smoke WORKING_DIRECTORY
                                                      ${CMAKE_CURRENT_SOURCE_DIR})
+    add_test(NAME bench_sweep_turns COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/sweep_turns_test.py)
+    set_tests_properties(bench_sweep_turns PROPERTIES LABELS bench-smoke WORKING_DIRECTORY
+                                                      ${CMAKE_CURRENT_SOURCE_DIR})
   endif()
 endif()
