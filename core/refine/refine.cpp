@@ -477,20 +477,19 @@ class Refiner {
   }
 
   /// The makespan is set by the robot that finishes last; every other
-  /// robot takes the path that turns least among those that finish by then.
+  /// robot whose path was not polished takes the path that turns least
+  /// among those that finish by then. A polished robot keeps its walk:
+  /// polishing it again only as far as the makespan needs cost paper-b 7 %
+  /// of its instructions, and took out 0.04 % of the turns once straighten
+  /// follows (66 runs, 22 maps x 3 seeds).
   void turn_less(State& s) {
     const double makespan = s.objective();
     for (int r = 0; r < robots(); ++r) {
       if (out_of_budget()) return;
-      PathEffort effort{{-1, -1, PathVariant::Kind::kAny}, walks_worth_it(), makespan, -1, polish_seed(r)};
-      if (polished_[static_cast<std::size_t>(r)] == 0) {
-        if (replan_from_weighed(s, r, effort)) continue;
-      } else {
-        // A robot whose path only polishing made short enough may find a
-        // walk polished no further than needed, which turns less.
-        effort.polish_kicks = kPolishKicks;
-      }
-      replan(s, r, effort);
+      if (polished_[static_cast<std::size_t>(r)] != 0) continue;
+      const PathEffort effort{
+          {-1, -1, PathVariant::Kind::kAny}, walks_worth_it(), makespan, -1, polish_seed(r)};
+      if (!replan_from_weighed(s, r, effort)) replan(s, r, effort);
     }
   }
 
