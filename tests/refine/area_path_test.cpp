@@ -29,9 +29,7 @@ struct Area {
 /// The largest region of a seeded random grid, started from a random cell.
 Area random_area(std::uint64_t seed, int rows, int cols, int blocked) {
   std::mt19937_64 rng(seed);
-  std::vector<bool> obstacle(static_cast<std::size_t>(rows * cols));
-  for (std::size_t i = 0; i < obstacle.size(); ++i) obstacle[i] = static_cast<int>(rng() % 100) < blocked;
-  Area area{Grid(rows, cols, obstacle), {}, 0};
+  Area area{testing_support::random_obstacle_grid(rng, rows, cols, blocked), {}, 0};
   area.cells = testing_support::largest_free_region(area.grid);
   std::sort(area.cells.begin(), area.cells.end());
   area.start = area.cells[static_cast<std::size_t>(rng() % area.cells.size())];

@@ -48,9 +48,7 @@ std::map<Cell, int> visits(const CoveragePath& path) {
 /// stepping back over cells it has seen: revisits and reversals galore.
 CoveragePath depth_first_walk(std::uint64_t seed, int rows, int cols, int blocked) {
   std::mt19937_64 rng(seed);
-  std::vector<bool> obstacle(static_cast<std::size_t>(rows * cols));
-  for (std::size_t i = 0; i < obstacle.size(); ++i) obstacle[i] = static_cast<int>(rng() % 100) < blocked;
-  const Grid grid(rows, cols, obstacle);
+  const Grid grid = testing_support::random_obstacle_grid(rng, rows, cols, blocked);
   const std::vector<int> region = testing_support::largest_free_region(grid);
   std::vector<bool> seen(static_cast<std::size_t>(grid.size()), false);
   std::vector<int> stack{region[static_cast<std::size_t>(rng() % region.size())]};
@@ -82,9 +80,7 @@ CoveragePath depth_first_walk(std::uint64_t seed, int rows, int cols, int blocke
 /// region of a seeded random grid.
 CoveragePath planned_path(std::uint64_t seed, int rows, int cols, int blocked) {
   std::mt19937_64 rng(seed);
-  std::vector<bool> obstacle(static_cast<std::size_t>(rows * cols));
-  for (std::size_t i = 0; i < obstacle.size(); ++i) obstacle[i] = static_cast<int>(rng() % 100) < blocked;
-  const Grid grid(rows, cols, obstacle);
+  const Grid grid = testing_support::random_obstacle_grid(rng, rows, cols, blocked);
   std::vector<int> cells = testing_support::largest_free_region(grid);
   std::sort(cells.begin(), cells.end());
   const int start = cells[static_cast<std::size_t>(rng() % cells.size())];

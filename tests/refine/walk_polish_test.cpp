@@ -25,9 +25,7 @@ using refine_detail::PolishEffort;
 /// obstacles, as a local area from its first cell.
 LocalArea random_area(std::uint64_t seed, int rows, int cols, int blocked) {
   std::mt19937_64 rng(seed);
-  std::vector<bool> obstacle(static_cast<std::size_t>(rows * cols));
-  for (std::size_t i = 0; i < obstacle.size(); ++i) obstacle[i] = static_cast<int>(rng() % 100) < blocked;
-  const Grid grid(rows, cols, obstacle);
+  const Grid grid = testing_support::random_obstacle_grid(rng, rows, cols, blocked);
   const std::vector<int> region = testing_support::largest_free_region(grid);
   std::vector<int> cells = region;
   std::sort(cells.begin(), cells.end());
@@ -218,9 +216,7 @@ Region random_region(std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   const int rows = 8 + static_cast<int>(seed % 13);
   const int cols = 8 + static_cast<int>(seed % 11);
-  std::vector<bool> obstacle(static_cast<std::size_t>(rows * cols));
-  for (std::size_t i = 0; i < obstacle.size(); ++i) obstacle[i] = static_cast<int>(rng() % 100) < 25;
-  Region region{Grid(rows, cols, obstacle), {}};
+  Region region{testing_support::random_obstacle_grid(rng, rows, cols, 25), {}};
   region.order = testing_support::largest_free_region(region.grid);
   if (region.order.size() < 20) region.order.clear();
   return region;
@@ -322,9 +318,7 @@ TEST(Crop, KeepsTheAreaAsTheLocalGridsFreeCellsAscending) {
     std::mt19937_64 rng(seed);
     const int rows = 5 + static_cast<int>(seed % 9);
     const int cols = 4 + static_cast<int>(seed % 7);
-    std::vector<bool> obstacle(static_cast<std::size_t>(rows * cols));
-    for (std::size_t i = 0; i < obstacle.size(); ++i) obstacle[i] = rng() % 100 < 30;
-    const Grid grid(rows, cols, obstacle);
+    const Grid grid = testing_support::random_obstacle_grid(rng, rows, cols, 30);
     std::vector<int> cells = testing_support::largest_free_region(grid);
     const int start = cells.front();
     std::shuffle(cells.begin(), cells.end(), rng);

@@ -53,4 +53,11 @@ Grid only_region(const Grid& grid, const std::vector<int>& region) {
   return Grid(grid.rows(), grid.cols(), std::move(blocked));
 }
 
+Grid random_obstacle_grid(std::mt19937_64& rng, int rows, int cols, int blocked_percent) {
+  std::vector<bool> obstacle(static_cast<std::size_t>(rows * cols));
+  for (std::size_t i = 0; i < obstacle.size(); ++i)
+    obstacle[i] = static_cast<int>(rng() % 100) < blocked_percent;
+  return Grid(rows, cols, obstacle);
+}
+
 }  // namespace gridsweep::testing_support

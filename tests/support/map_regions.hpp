@@ -1,5 +1,6 @@
 #pragma once
 
+#include <random>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,10 @@ std::vector<bool> reachable_from(const Grid& grid, int from);
 /// empty when no cell is free. The generated maps keep only this region, so
 /// that every free cell is reachable from every start.
 std::vector<int> largest_free_region(const Grid& grid);
+
+/// A rows x cols grid whose cells are obstacles with about `blocked_percent`
+/// percent chance each, drawn from `rng` (one draw a cell, row by row).
+Grid random_obstacle_grid(std::mt19937_64& rng, int rows, int cols, int blocked_percent);
 
 /// The grid with every cell outside `region` blocked.
 Grid only_region(const Grid& grid, const std::vector<int>& region);
