@@ -20,7 +20,8 @@ struct RefineStats {
 /// The refinement stage after partition + path planning (issue 7). It
 /// re-plans each sub-area with the best of several path planners, then
 /// moves boundary cells from robots that finish later to adjacent robots
-/// that finish sooner, re-planning only the two paths a move changes.
+/// that finish sooner, re-planning only the two paths a move changes; last,
+/// it rewires every path where that saves turns at the same length.
 ///
 /// The objective is the time to finish, max over robots of
 /// (length + turn_cost * turns) / speed; it never rises above the one of
