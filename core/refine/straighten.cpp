@@ -31,6 +31,8 @@ struct Piece {
 };
 
 constexpr int kMaxPieces = 5;
+/// Entries of the facing lists a loop's scan may skip at once.
+constexpr std::size_t kBlock = 16;
 
 struct Rewiring {
   std::array<Piece, kMaxPieces> pieces{};
@@ -87,8 +89,9 @@ class Straightener {
     // fall changes.
     fill_.assign(first_position_.begin(), first_position_.end() - 1);
     for (int k = 0; k < n(); ++k) {
-      const auto c = static_cast<std::size_t>(local(cell(k)));
-      positions_[static_cast<std::size_t>(fill_[c]++)] = k;
+      const int c = local(cell(k));
+      local_at_[static_cast<std::size_t>(k)] = c;
+      positions_[static_cast<std::size_t>(fill_[static_cast<std::size_t>(c)]++)] = k;
     }
     turns_before_.assign(cells_.size() + 1, 0);
     for (int k = 0; k < n(); ++k) {
@@ -99,8 +102,9 @@ class Straightener {
     find_facing();
   }
 
-  /// The path's bounding box, and where each cell's positions go in
-  /// positions_.
+  /// The path's bounding box with a margin of one cell (so that every
+  /// neighbour of a path cell has a local index), and where each cell's
+  /// positions go in positions_.
   void count_visits() {
     row0_ = col0_ = 1 << 30;
     int row1 = -(1 << 30);
@@ -111,12 +115,15 @@ class Straightener {
       row1 = std::max(row1, c.row);
       col1 = std::max(col1, c.col);
     }
-    width_ = col1 - col0_ + 1;
-    height_ = row1 - row0_ + 1;
+    --row0_;
+    --col0_;
+    width_ = col1 - col0_ + 2;
+    height_ = row1 - row0_ + 2;
     first_position_.assign(static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_) + 1, 0);
     for (const Cell c : cells_) ++first_position_[static_cast<std::size_t>(local(c)) + 1];
     for (std::size_t i = 1; i < first_position_.size(); ++i) first_position_[i] += first_position_[i - 1];
     positions_.assign(cells_.size(), 0);
+    local_at_.assign(cells_.size(), 0);
   }
 
   int turn_of(int k) const {
@@ -125,36 +132,35 @@ class Straightener {
   }
 
   Cell cell(int k) const { return cells_[static_cast<std::size_t>(k)]; }
+  int local_at(int k) const { return local_at_[static_cast<std::size_t>(k)]; }
   const FacingSteps& facing(int g) const { return facing_[static_cast<std::size_t>(g)]; }
 
-  bool inside(Cell c) const {
-    return c.row >= row0_ && c.row < row0_ + height_ && c.col >= col0_ && c.col < col0_ + width_;
-  }
   int local(Cell c) const { return (c.row - row0_) * width_ + (c.col - col0_); }
 
-  /// Calls f(k) for every position k of cell c.
+  /// Calls f(k) for every position k of the cell with local index i (a
+  /// path cell or a neighbour of one).
   template <typename F>
-  void for_positions(Cell c, F&& f) const {
-    if (!inside(c)) return;
-    const auto i = static_cast<std::size_t>(local(c));
-    for (int p = first_position_[i]; p < first_position_[i + 1]; ++p)
+  void for_positions(int i, F&& f) const {
+    const auto from = static_cast<std::size_t>(i);
+    for (int p = first_position_[from]; p < first_position_[from + 1]; ++p)
       f(positions_[static_cast<std::size_t>(p)]);
   }
 
   void find_facing() {
     facing_.clear();
     for (int k = 0; k + 1 < n(); ++k) {
-      const Cell a = cell(k);
-      const Cell b = cell(k + 1);
-      const Cell side{b.col - a.col, b.row - a.row};  // perpendicular to the step
+      const int a = local_at(k);
+      const int b = local_at(k + 1);
+      // Perpendicular to the step (row, col) = (dr, dc): (dc, dr).
+      const int side = b - a == 1 || a - b == 1 ? (b - a) * width_ : (b - a) / width_;
       for (const int sign : {1, -1}) {
-        const Cell a2{a.row + sign * side.row, a.col + sign * side.col};
-        const Cell b2{b.row + sign * side.row, b.col + sign * side.col};
+        const int a2 = a + sign * side;
+        const int b2 = b + sign * side;
         for_positions(a2, [&](int m) {
-          if (m > k && m + 1 < n() && cell(m + 1) == b2) facing_.push_back({k, m, true});
+          if (m > k && m + 1 < n() && local_at(m + 1) == b2) facing_.push_back({k, m, true});
         });
         for_positions(b2, [&](int m) {
-          if (m > k && m + 1 < n() && cell(m + 1) == a2) facing_.push_back({k, m, false});
+          if (m > k && m + 1 < n() && local_at(m + 1) == a2) facing_.push_back({k, m, false});
         });
       }
     }
@@ -166,6 +172,18 @@ class Straightener {
     for (std::size_t g = 0; g < facing_.size(); ++g) {
       by_hi_[static_cast<std::size_t>(hi_starts_[static_cast<std::size_t>(facing_[g].hi)]++)] =
           static_cast<int>(g);
+    }
+    // Per block of kBlock entries, the highest hi of facing_ and the lowest
+    // lo of by_hi_: most facing steps are near each other, so a long loop
+    // holds whole blocks of pairs with both steps inside it.
+    const std::size_t blocks = (facing_.size() + kBlock - 1) / kBlock;
+    block_highest_hi_.assign(blocks, -1);
+    block_lowest_lo_.assign(blocks, n());
+    for (std::size_t g = 0; g < facing_.size(); ++g) {
+      int& highest = block_highest_hi_[g / kBlock];
+      highest = std::max(highest, facing_[g].hi);
+      int& lowest = block_lowest_lo_[g / kBlock];
+      lowest = std::min(lowest, facing(by_hi_[g]).lo);
     }
   }
 
@@ -267,18 +285,31 @@ class Straightener {
     };
     const auto lo_inside = std::lower_bound(facing_.begin(), facing_.end(), i + 1,
                                             [](const FacingSteps& g, int step) { return g.lo < step; });
-    for (auto g = lo_inside; g != facing_.end() && g->lo < j; ++g) {
-      if (g->hi > j) lay_in(g->lo, g->hi);
+    for (auto g = static_cast<std::size_t>(lo_inside - facing_.begin());
+         g < facing_.size() && facing_[g].lo < j;) {
+      if (g % kBlock == 0 && block_highest_hi_[g / kBlock] <= j) {
+        g += kBlock;
+        continue;
+      }
+      if (facing_[g].hi > j) lay_in(facing_[g].lo, facing_[g].hi);
+      ++g;
     }
     const auto hi_inside = std::lower_bound(by_hi_.begin(), by_hi_.end(), i + 1,
                                             [&](int g, int step) { return facing(g).hi < step; });
-    for (auto g = hi_inside; g != by_hi_.end() && facing(*g).hi < j; ++g) {
-      if (facing(*g).lo < i) lay_in(facing(*g).hi, facing(*g).lo);
+    for (auto g = static_cast<std::size_t>(hi_inside - by_hi_.begin());
+         g < by_hi_.size() && facing(by_hi_[g]).hi < j;) {
+      if (g % kBlock == 0 && block_lowest_lo_[g / kBlock] >= i) {
+        g += kBlock;
+        continue;
+      }
+      const FacingSteps& f = facing(by_hi_[g]);
+      if (f.lo < i) lay_in(f.hi, f.lo);
+      ++g;
     }
     // After the last cell, entered at any loop cell next to it, either way round.
-    const Cell last = cell(n() - 1);
-    for (const Cell step : {Cell{-1, 0}, Cell{0, 1}, Cell{1, 0}, Cell{0, -1}}) {
-      for_positions(Cell{last.row + step.row, last.col + step.col}, [&](int m) {
+    const int last = local_at(n() - 1);
+    for (const int step : {-width_, 1, width_, -1}) {
+      for_positions(last + step, [&](int m) {
         if (m <= i || m > j) return;
         Rewiring forward;
         forward.add(0, i);
@@ -335,12 +366,15 @@ class Straightener {
   int height_ = 0;
   std::vector<int> first_position_;  ///< per local cell, into positions_
   std::vector<int> positions_;
+  std::vector<int> local_at_;      ///< per position, its cell's local index
   std::vector<int> fill_;          ///< scratch for positions_
   std::vector<int> turns_before_;  ///< turns at positions 0 .. k-1
   int turns_ = 0;
-  std::vector<FacingSteps> facing_;  ///< sorted by lo, then hi
-  std::vector<int> by_hi_;           ///< indices into facing_, sorted by hi
-  std::vector<int> hi_starts_;       ///< scratch for by_hi_
+  std::vector<FacingSteps> facing_;    ///< sorted by lo, then hi
+  std::vector<int> by_hi_;             ///< indices into facing_, sorted by hi
+  std::vector<int> hi_starts_;         ///< scratch for by_hi_
+  std::vector<int> block_highest_hi_;  ///< per kBlock entries of facing_
+  std::vector<int> block_lowest_lo_;   ///< per kBlock entries of by_hi_
   std::int64_t evaluations_ = 0;
 };
 
