@@ -190,7 +190,7 @@ class Straightener {
   /// Turns of the path the pieces make: those inside each piece, which a
   /// piece walked backwards keeps, and those at each piece's first and last
   /// cell, read off the few cells around them.
-  int turns_of(const Rewiring& w) {
+  int turns_of(const Rewiring& w) const {
     struct Near {
       Cell cell;
       bool end_of_piece;
