@@ -5,21 +5,11 @@
 #include <cstdlib>
 #include <vector>
 
+#include "core/refine/local_area.hpp"
+
 namespace gridsweep::refine_detail {
 
 namespace {
-
-int turn_at(Cell a, Cell b, Cell c) {
-  const int r1 = b.row - a.row;
-  const int c1 = b.col - a.col;
-  const int r2 = c.row - b.row;
-  const int c2 = c.col - b.col;
-  if (r1 == r2 && c1 == c2) return 0;
-  if (r1 == -r2 && c1 == -c2) return 2;
-  return 1;
-}
-
-bool adjacent(Cell a, Cell b) { return std::abs(a.row - b.row) + std::abs(a.col - b.col) == 1; }
 
 /// Positions first..last of the path as it is, walked backwards when
 /// first > last. A rewired path is a few of these laid end to end.
@@ -128,11 +118,17 @@ class Straightener {
 
   int turn_of(int k) const {
     if (k <= 0 || k >= n() - 1) return 0;
-    return turn_at(cell(k - 1), cell(k), cell(k + 1));
+    return turn_at(local_at(k - 1), local_at(k), local_at(k + 1));
   }
 
   Cell cell(int k) const { return cells_[static_cast<std::size_t>(k)]; }
   int local_at(int k) const { return local_at_[static_cast<std::size_t>(k)]; }
+  /// Whether the cells at positions j and k are next to each other (in
+  /// the box with its margin, a step of 1 never wraps round a row).
+  bool adjacent(int j, int k) const {
+    const int apart = std::abs(local_at(j) - local_at(k));
+    return apart == 1 || apart == width_;
+  }
   const FacingSteps& facing(int g) const { return facing_[static_cast<std::size_t>(g)]; }
 
   int local(Cell c) const { return (c.row - row0_) * width_ + (c.col - col0_); }
@@ -192,7 +188,7 @@ class Straightener {
   /// cell, read off the few cells around them.
   int turns_of(const Rewiring& w) const {
     struct Near {
-      Cell cell;
+      int local;  ///< the cell's local index
       bool end_of_piece;
     };
     std::array<Near, 4 * kMaxPieces> near{};  // the first and last two cells of each piece
@@ -210,11 +206,11 @@ class Straightener {
       // rest, whose turns are counted above.
       for (int q = 0; q < size; ++q) {
         if (q == 2 && size > 4) q = size - 2;
-        near[count++] = Near{cell(piece.at(q)), q == 0 || q == size - 1};
+        near[count++] = Near{local_at(piece.at(q)), q == 0 || q == size - 1};
       }
     }
     for (std::size_t q = 1; q + 1 < count; ++q) {
-      if (near[q].end_of_piece) total += turn_at(near[q - 1].cell, near[q].cell, near[q + 1].cell);
+      if (near[q].end_of_piece) total += turn_at(near[q - 1].local, near[q].local, near[q + 1].local);
     }
     return total;
   }
@@ -268,7 +264,7 @@ class Straightener {
     // lies inside (facing_ is sorted by lo) or the higher does (by_hi_).
     const auto lay_in = [&](int loop_step, int path_step) {
       Rewiring w;
-      const bool from_m = adjacent(cell(loop_step), cell(path_step));
+      const bool from_m = adjacent(loop_step, path_step);
       if (path_step < i) {
         w.add(0, path_step);
         add_loop_between(w, i, j, loop_step, from_m);
@@ -330,10 +326,10 @@ class Straightener {
 
   /// Turns of the loop i + 1 .. j closed over its ends.
   int loop_turns(int i, int j) const {
-    const Cell b = cell(i + 1);
-    const Cell d = cell(j);
+    const int b = local_at(i + 1);
+    const int d = local_at(j);
     return turns_before_[static_cast<std::size_t>(j)] - turns_before_[static_cast<std::size_t>(i) + 2] +
-           turn_at(d, b, cell(i + 2)) + turn_at(cell(j - 1), d, b);
+           turn_at(d, b, local_at(i + 2)) + turn_at(local_at(j - 1), d, b);
   }
 
   /// The loop i + 1 .. j walked round from one end of its step m (cells m,
