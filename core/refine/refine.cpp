@@ -279,6 +279,10 @@ class Refiner {
 
  private:
   double speed(int r) const { return problem_.robots()[static_cast<std::size_t>(r)].speed; }
+  /// Robot r's cost of a path, at the request's turn cost and r's speed.
+  PathCost cost_for(int r, const CoveragePath& path) const {
+    return cost_of(path, options_.turn_cost, speed(r));
+  }
   int robots() const { return problem_.robot_count(); }
   std::uint64_t polish_seed(int r) const { return options_.seed + static_cast<std::uint64_t>(r); }
   static double time_of(const State& s, int r) { return s.cost[static_cast<std::size_t>(r)].time; }
@@ -293,7 +297,7 @@ class Refiner {
       if (r >= 0) s.cells[static_cast<std::size_t>(r)].push_back(i);
     }
     for (int r = 0; r < robots(); ++r) {
-      s.cost.push_back(cost_of(s.paths[static_cast<std::size_t>(r)], options_.turn_cost, speed(r)));
+      s.cost.push_back(cost_for(r, s.paths[static_cast<std::size_t>(r)]));
     }
     s.variant.assign(static_cast<std::size_t>(robots()), PathVariant{0, 1, PathVariant::Kind::kCycles});
     return s;
@@ -401,7 +405,7 @@ class Refiner {
                             ? plan_area_path(grid_, s.cells[i], problem_.start_index(r), options_.turn_cost,
                                              speed(r), effort, &s.variant[i], weighed, &tables_)
                             : planned(r, s.cells[i], effort, &s.variant[i]);
-    const PathCost cost = cost_of(path, options_.turn_cost, speed(r));
+    const PathCost cost = cost_for(r, path);
     if (better_within(cost, s.cost[i], effort.turns_within)) {
       s.paths[i] = std::move(path);
       s.cost[i] = cost;
@@ -423,7 +427,7 @@ class Refiner {
     s.variant[i] = best->variant;
     if (better_within(best->cost, s.cost[i], effort.turns_within)) {
       s.paths[i] = refine_detail::rebuilt_area_path(grid_, s.cells[i], problem_.start_index(r), *best);
-      s.cost[i] = cost_of(s.paths[i], options_.turn_cost, speed(r));
+      s.cost[i] = cost_for(r, s.paths[i]);
       ++stats_.accepted;
     }
     return true;
@@ -507,7 +511,7 @@ class Refiner {
       const refine_detail::StraightenStats done = refine_detail::straighten(path, work);
       if (done.moves == 0) continue;
       stats_.turns_straightened += done.turns_removed;
-      s.cost[static_cast<std::size_t>(r)] = cost_of(path, options_.turn_cost, speed(r));
+      s.cost[static_cast<std::size_t>(r)] = cost_for(r, path);
     }
   }
 
@@ -606,8 +610,7 @@ class Refiner {
       s.paths[static_cast<std::size_t>(r)] = planned(r, s.cells[static_cast<std::size_t>(r)],
                                                      PathEffort{{parity, -1, PathVariant::Kind::kAny}, true},
                                                      &s.variant[static_cast<std::size_t>(r)]);
-      s.cost[static_cast<std::size_t>(r)] =
-          cost_of(s.paths[static_cast<std::size_t>(r)], options_.turn_cost, speed(r));
+      s.cost[static_cast<std::size_t>(r)] = cost_for(r, s.paths[static_cast<std::size_t>(r)]);
     }
   }
 
@@ -820,7 +823,7 @@ class Refiner {
     for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
       const auto i = static_cast<std::size_t>(*it);
       next.paths[i] = plan_path(*it, next.cells[i], next.variant[i], s.paths[i]);
-      next.cost[i] = cost_of(next.paths[i], options_.turn_cost, speed(*it));
+      next.cost[i] = cost_for(*it, next.paths[i]);
       if (next.cost[i].time >= limit) return false;
     }
     return true;
@@ -1000,10 +1003,10 @@ class Refiner {
     const auto b = static_cast<std::size_t>(move.receiver);
     if (at_least_time(move.receiver, move.receiver_cells) > limit) return false;
     move.receiver_path = plan_path(move.receiver, move.receiver_cells, s.variant[b], s.paths[b]);
-    move.receiver_cost = cost_of(move.receiver_path, options_.turn_cost, speed(move.receiver));
+    move.receiver_cost = cost_for(move.receiver, move.receiver_path);
     if (move.receiver_cost.time > limit) return false;
     move.donor_path = plan_path(move.donor, move.donor_cells, s.variant[a], s.paths[a]);
-    move.donor_cost = cost_of(move.donor_path, options_.turn_cost, speed(move.donor));
+    move.donor_cost = cost_for(move.donor, move.donor_path);
     return true;
   }
 
