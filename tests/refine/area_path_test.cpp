@@ -2,8 +2,6 @@
 // already weighed is the one a full call plans.
 #include "core/refine/area_path.hpp"
 
-#include <algorithm>
-#include <random>
 #include <string>
 #include <vector>
 
@@ -19,28 +17,13 @@ using refine_detail::PathEffort;
 using refine_detail::PathVariant;
 using refine_detail::plan_area_path;
 using refine_detail::plan_area_path_from;
-
-struct Area {
-  Grid grid;
-  std::vector<int> cells;  ///< ascending
-  int start = 0;
-};
-
-/// The largest region of a seeded random grid, started from a random cell.
-Area random_area(std::uint64_t seed, int rows, int cols, int blocked) {
-  std::mt19937_64 rng(seed);
-  Area area{testing_support::random_obstacle_grid(rng, rows, cols, blocked), {}, 0};
-  area.cells = testing_support::largest_free_region(area.grid);
-  std::sort(area.cells.begin(), area.cells.end());
-  area.start = area.cells[static_cast<std::size_t>(rng() % area.cells.size())];
-  return area;
-}
+using testing_support::random_area;
 
 PathEffort every_variant(bool walks) { return PathEffort{{-1, -1, PathVariant::Kind::kAny}, walks}; }
 
 TEST(PlanAreaPathFrom, GivesTheFullCallsPathForEachPolishAndTurnRule) {
   for (std::uint64_t seed = 1; seed <= 40; ++seed) {
-    const Area a = random_area(seed, 6 + static_cast<int>(seed % 11), 6 + static_cast<int>(seed % 9),
+    const auto a = random_area(seed, 6 + static_cast<int>(seed % 11), 6 + static_cast<int>(seed % 9),
                                static_cast<int>(seed % 30));
     const bool walks = seed % 2 == 0;
     std::vector<PathChoice> weighed;
@@ -72,7 +55,7 @@ TEST(PlanAreaPathFrom, GivesTheFullCallsPathForEachPolishAndTurnRule) {
 
 TEST(RebuiltAreaPath, RebuildsEachWeighedCandidateAtTheCostItWasWeighed) {
   for (std::uint64_t seed = 1; seed <= 20; ++seed) {
-    const Area a = random_area(seed, 12, 12, static_cast<int>(seed % 25));
+    const auto a = random_area(seed, 12, 12, static_cast<int>(seed % 25));
     std::vector<PathChoice> weighed;
     plan_area_path(a.grid, a.cells, a.start, 1.0, 1.0, every_variant(true), nullptr, &weighed);
     for (const PathChoice& choice : weighed) {

@@ -2,7 +2,8 @@
 // keep its length, its start and the cells it visits.
 #include "core/refine/straighten.hpp"
 
-#include <algorithm>
+#include <array>
+#include <cstdlib>
 #include <map>
 #include <random>
 #include <string>
@@ -79,12 +80,8 @@ CoveragePath depth_first_walk(std::uint64_t seed, int rows, int cols, int blocke
 /// The refinement's own kind of path: the best candidate for the largest
 /// region of a seeded random grid.
 CoveragePath planned_path(std::uint64_t seed, int rows, int cols, int blocked) {
-  std::mt19937_64 rng(seed);
-  const Grid grid = testing_support::random_obstacle_grid(rng, rows, cols, blocked);
-  std::vector<int> cells = testing_support::largest_free_region(grid);
-  std::sort(cells.begin(), cells.end());
-  const int start = cells[static_cast<std::size_t>(rng() % cells.size())];
-  return refine_detail::plan_area_path(grid, cells, start, 0.0, 1.0,
+  const auto a = testing_support::random_area(seed, rows, cols, blocked);
+  return refine_detail::plan_area_path(a.grid, a.cells, a.start, 0.0, 1.0,
                                        PathEffort{{-1, -1, PathVariant::Kind::kAny}, seed % 2 == 0});
 }
 

@@ -1,5 +1,6 @@
 #include "tests/support/map_regions.hpp"
 
+#include <algorithm>
 #include <array>
 
 namespace gridsweep::testing_support {
@@ -58,6 +59,15 @@ Grid random_obstacle_grid(std::mt19937_64& rng, int rows, int cols, int blocked_
   for (std::size_t i = 0; i < obstacle.size(); ++i)
     obstacle[i] = static_cast<int>(rng() % 100) < blocked_percent;
   return Grid(rows, cols, obstacle);
+}
+
+RandomArea random_area(std::uint64_t seed, int rows, int cols, int blocked_percent) {
+  std::mt19937_64 rng(seed);
+  RandomArea area{random_obstacle_grid(rng, rows, cols, blocked_percent), {}, 0};
+  area.cells = largest_free_region(area.grid);
+  std::sort(area.cells.begin(), area.cells.end());
+  area.start = area.cells[static_cast<std::size_t>(rng() % area.cells.size())];
+  return area;
 }
 
 }  // namespace gridsweep::testing_support

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <random>
 #include <string>
 #include <vector>
@@ -27,6 +28,15 @@ std::vector<int> largest_free_region(const Grid& grid);
 /// A rows x cols grid whose cells are obstacles with about `blocked_percent`
 /// percent chance each, drawn from `rng` (one draw a cell, row by row).
 Grid random_obstacle_grid(std::mt19937_64& rng, int rows, int cols, int blocked_percent);
+
+/// The largest free region of a random_obstacle_grid drawn from `seed`,
+/// ascending, with a start drawn from it after the grid.
+struct RandomArea {
+  Grid grid;
+  std::vector<int> cells;
+  int start = 0;
+};
+RandomArea random_area(std::uint64_t seed, int rows, int cols, int blocked_percent);
 
 /// The grid with every cell outside `region` blocked.
 Grid only_region(const Grid& grid, const std::vector<int>& region);
