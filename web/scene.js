@@ -1,0 +1,69 @@
+// The map and plan on show. Every edit goes through after_edit, which
+// drops a plan drawn for the map as it was; the form and the editor call it,
+// and set_model redraws them, so those modules and this one import each
+// other (only inside functions, never while the modules load).
+
+import { coverage_grid } from './world.js';
+import { render_metrics, render_robot_table } from './figures.js';
+import { render_robot_list, sync_form } from './form.js';
+import { show_hover } from './editor.js';
+import { el, renderer, set_status, state } from './page.js';
+import { stop_playback, sync_playback } from './playback.js';
+
+export function set_model(model, plan) {
+  stop_playback();
+  state.model = model;
+  state.plan = plan;
+  state.carried_robot = -1;
+  state.cursor = null;
+  show_hover(null);
+  sync_form();
+  render_robot_list();
+  show_plan();
+}
+
+export function show_plan() {
+  const response = state.plan?.response ?? null;
+  renderer.set_scene(state.model, response);
+  state.time = renderer.last_step();
+  renderer.set_time(state.time);
+  render_metrics();
+  render_robot_table();
+  sync_playback();
+  el('save-plan-button').disabled = !state.plan;
+  sync_exports();
+  describe_canvas();
+}
+
+// Exports render a stored plan, so they need the plan's id.
+function sync_exports() {
+  const id = state.plan?.id;
+  document.querySelectorAll('.export-button').forEach((button) => (button.disabled = !id));
+  el('export-hint').textContent = id ? `Downloads plan ${id} in the format named.` : 'Plan the map to export its paths.';
+}
+
+// Any edit makes the drawn plan a plan of another map: drop it.
+export function after_edit({ robots_changed = false } = {}) {
+  state.edits += 1;
+  if (state.plan) {
+    state.plan = null;
+    set_status('The map changed: plan again to see the new plan.');
+    if (new URLSearchParams(location.search).has('plan')) history.replaceState(null, '', location.pathname);
+  }
+  if (robots_changed) render_robot_list();
+  show_plan();
+}
+
+function describe_canvas() {
+  const { model } = state;
+  const metrics = state.plan?.response?.metrics;
+  const plan_text = metrics ? `, planned: longest path ${metrics.llp} cells` : ', not planned yet';
+  el('plan-canvas').setAttribute('aria-label', `Map of ${model.rows} by ${model.cols} cells with ${model.robots.length} robots${plan_text}.`);
+}
+
+// A plan of a map in metres is drawn on its coverage grid, which only the
+// server's answer gives; robots are placed on that grid from then on.
+export function adopt_coverage_grid(model, response) {
+  if (!model.world || !Array.isArray(response?.assignment)) return;
+  model.use_grid(coverage_grid(response, model.world.map), true, response.robots.map((robot) => robot.start));
+}
