@@ -7,11 +7,14 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <deque>
 #include <random>
 #include <string>
 #include <vector>
 
+#include "core/breadth_first.hpp"
 #include "core/coverage/istc.hpp"
+#include "core/metrics.hpp"
 #include "core/partition/balanced_voronoi.hpp"
 #include "core/partition/darp.hpp"
 #include "core/partition/redistribute.hpp"
@@ -114,6 +117,63 @@ Partition balanced_rpep(const Problem& problem) {
   Partition partition = gridsweep::partition_rpep(problem, {}, {});
   gridsweep::redistribute(problem, partition, {});
   return partition;
+}
+
+// Distances from every start, hand-written as core's searches were: a
+// deque and a distance per cell. The reference for bm_breadth_first.
+std::vector<int> distances_by_hand(const Problem& problem) {
+  const Grid& grid = problem.grid();
+  std::vector<int> distance(static_cast<std::size_t>(grid.size()), -1);
+  std::deque<int> queue;
+  for (int robot = 0; robot < problem.robot_count(); ++robot) {
+    distance[static_cast<std::size_t>(problem.start_index(robot))] = 0;
+    queue.push_back(problem.start_index(robot));
+  }
+  std::array<int, 4> next{};
+  while (!queue.empty()) {
+    const int cell = queue.front();
+    queue.pop_front();
+    const int count = grid.free_neighbours(cell, next);
+    for (int k = 0; k < count; ++k) {
+      auto& to = distance[static_cast<std::size_t>(next[static_cast<std::size_t>(k)])];
+      if (to >= 0) continue;
+      to = distance[static_cast<std::size_t>(cell)] + 1;
+      queue.push_back(next[static_cast<std::size_t>(k)]);
+    }
+  }
+  return distance;
+}
+
+std::vector<int> starts_of(const Problem& problem) {
+  std::vector<int> starts;
+  for (int robot = 0; robot < problem.robot_count(); ++robot) starts.push_back(problem.start_index(robot));
+  return starts;
+}
+
+void bm_breadth_first_by_hand(benchmark::State& state) {
+  const Problem& problem = cached_problem(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
+  for (auto _ : state) benchmark::DoNotOptimize(distances_by_hand(problem));
+  label(state, problem);
+}
+
+// The same search through core/breadth_first.hpp, a new object per call as
+// its callers in core make one.
+void bm_breadth_first(benchmark::State& state) {
+  const Problem& problem = cached_problem(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
+  const std::vector<int> starts = starts_of(problem);
+  for (auto _ : state) {
+    gridsweep::BreadthFirst search(problem.grid());
+    benchmark::DoNotOptimize(search.search(starts).size());
+  }
+  label(state, problem);
+}
+
+// The lower bound: two searches from the starts (reachable cells, farthest
+// distance).
+void bm_lower_bound(benchmark::State& state) {
+  const Problem& problem = cached_problem(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
+  for (auto _ : state) benchmark::DoNotOptimize(gridsweep::lower_bound(problem));
+  label(state, problem);
 }
 
 void bm_voronoi_bfs(benchmark::State& state) {
@@ -231,6 +291,9 @@ void scaling(benchmark::internal::Benchmark* bench) {
   }
 }
 
+BENCHMARK(bm_breadth_first_by_hand)->Apply(scaling);
+BENCHMARK(bm_breadth_first)->Apply(scaling);
+BENCHMARK(bm_lower_bound)->Apply(scaling);
 BENCHMARK(bm_voronoi_bfs)->Apply(scaling);
 BENCHMARK(bm_balanced_voronoi)->Apply(scaling);
 BENCHMARK(bm_rpep)->Apply(scaling);
