@@ -38,10 +38,11 @@ class BreadthFirst {
     std::array<int, 4> next{};
     for (std::size_t head = 0; head < order_.size(); ++head) {
       const int from = order_[head];
+      const int steps = distance(from) + 1;
       const int count = grid_->free_neighbours(from, next);
       for (int k = 0; k < count; ++k) {
         const int to = next[static_cast<std::size_t>(k)];
-        if (!reached(to) && enter(from, to)) reach(to, distance(from) + 1);
+        if (!reached(to) && enter(from, to)) reach(to, steps);
       }
     }
     return order_;

@@ -1,7 +1,8 @@
 #include "core/metrics.hpp"
 
 #include <algorithm>
-#include <deque>
+
+#include "core/breadth_first.hpp"
 
 namespace gridsweep {
 
@@ -18,30 +19,10 @@ int turn_between(Cell a, Cell b) {
 /// Largest BFS distance over free cells from any reachable cell to its
 /// nearest start; unreachable cells are not counted.
 int farthest_from_starts(const Problem& problem) {
-  const Grid& grid = problem.grid();
-  std::vector<int> dist(static_cast<std::size_t>(grid.size()), -1);
-  std::deque<int> queue;
-  for (int r = 0; r < problem.robot_count(); ++r) {
-    dist[static_cast<std::size_t>(problem.start_index(r))] = 0;
-    queue.push_back(problem.start_index(r));
-  }
-  int farthest = 0;
-  std::array<int, 4> next{};
-  while (!queue.empty()) {
-    const int i = queue.front();
-    queue.pop_front();
-    const int d = dist[static_cast<std::size_t>(i)];
-    farthest = std::max(farthest, d);
-    const int n = grid.free_neighbours(i, next);
-    for (int k = 0; k < n; ++k) {
-      auto& dj = dist[static_cast<std::size_t>(next[static_cast<std::size_t>(k)])];
-      if (dj < 0) {
-        dj = d + 1;
-        queue.push_back(next[static_cast<std::size_t>(k)]);
-      }
-    }
-  }
-  return farthest;
+  BreadthFirst search(problem.grid());
+  // Cells are reached in order of distance: the last is a farthest one.
+  const std::vector<int>& order = search.search(problem.start_indices());
+  return search.distance(order.back());
 }
 
 }  // namespace

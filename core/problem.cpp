@@ -1,8 +1,9 @@
 #include "core/problem.hpp"
 
-#include <deque>
 #include <set>
 #include <stdexcept>
+
+#include "core/breadth_first.hpp"
 
 namespace gridsweep {
 
@@ -41,29 +42,19 @@ Problem::Problem(Grid grid, std::vector<Robot> robots) : grid_(std::move(grid)),
   check_robots(grid_, robots_);
 }
 
+std::vector<int> Problem::start_indices() const {
+  std::vector<int> starts;
+  starts.reserve(robots_.size());
+  for (int r = 0; r < robot_count(); ++r) starts.push_back(start_index(r));
+  return starts;
+}
+
 std::vector<int> Problem::unreachable_cells() const {
-  std::vector<bool> seen(static_cast<std::size_t>(grid_.size()), false);
-  std::deque<int> queue;
-  for (int r = 0; r < robot_count(); ++r) {
-    seen[static_cast<std::size_t>(start_index(r))] = true;
-    queue.push_back(start_index(r));
-  }
-  std::array<int, 4> next{};
-  while (!queue.empty()) {
-    const int i = queue.front();
-    queue.pop_front();
-    const int n = grid_.free_neighbours(i, next);
-    for (int k = 0; k < n; ++k) {
-      const auto j = static_cast<std::size_t>(next[static_cast<std::size_t>(k)]);
-      if (!seen[j]) {
-        seen[j] = true;
-        queue.push_back(static_cast<int>(j));
-      }
-    }
-  }
+  BreadthFirst search(grid_);
+  search.search(start_indices());
   std::vector<int> out;
   for (int i = 0; i < grid_.size(); ++i) {
-    if (grid_.is_free(i) && !seen[static_cast<std::size_t>(i)]) out.push_back(i);
+    if (grid_.is_free(i) && !search.reached(i)) out.push_back(i);
   }
   return out;
 }

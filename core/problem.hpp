@@ -25,6 +25,8 @@ class Problem {
   const std::vector<Robot>& robots() const { return robots_; }
   int robot_count() const { return static_cast<int>(robots_.size()); }
   int start_index(int robot) const { return grid_.index(robots_[robot].start); }
+  /// The start cells' indices, in robot order.
+  std::vector<int> start_indices() const;
 
   /// Indices of the free cells that no robot can reach (4-neighbourhood).
   std::vector<int> unreachable_cells() const;

@@ -1,8 +1,8 @@
 #include "core/validate.hpp"
 
 #include <cmath>
-#include <deque>
 
+#include "core/breadth_first.hpp"
 #include "core/metrics.hpp"
 
 namespace gridsweep {
@@ -61,24 +61,10 @@ class Checker {
       fail("start-in-area", "robot '" + id(r) + "' does not own its start " + to_string(grid.cell(start)));
       return;
     }
-    std::vector<bool> seen(static_cast<std::size_t>(grid.size()), false);
-    std::deque<int> queue{start};
-    seen[static_cast<std::size_t>(start)] = true;
-    std::array<int, 4> next{};
-    while (!queue.empty()) {
-      const int i = queue.front();
-      queue.pop_front();
-      const int n = grid.free_neighbours(i, next);
-      for (int k = 0; k < n; ++k) {
-        const int j = next[static_cast<std::size_t>(k)];
-        if (!seen[static_cast<std::size_t>(j)] && plan_.partition.owner_of(j) == r) {
-          seen[static_cast<std::size_t>(j)] = true;
-          queue.push_back(j);
-        }
-      }
-    }
+    BreadthFirst search(grid);
+    search.search(std::span(&start, 1), [&](int, int to) { return plan_.partition.owner_of(to) == r; });
     for (int i = 0; i < grid.size(); ++i) {
-      if (plan_.partition.owner_of(i) == r && !seen[static_cast<std::size_t>(i)]) {
+      if (plan_.partition.owner_of(i) == r && !search.reached(i)) {
         fail("area-connected", "robot '" + id(r) + "' owns " + to_string(grid.cell(i)) +
                                    ", which is not connected to its start");
         return;
