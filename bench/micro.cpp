@@ -144,12 +144,6 @@ std::vector<int> distances_by_hand(const Problem& problem) {
   return distance;
 }
 
-std::vector<int> starts_of(const Problem& problem) {
-  std::vector<int> starts;
-  for (int robot = 0; robot < problem.robot_count(); ++robot) starts.push_back(problem.start_index(robot));
-  return starts;
-}
-
 void bm_breadth_first_by_hand(benchmark::State& state) {
   const Problem& problem = cached_problem(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
   for (auto _ : state) benchmark::DoNotOptimize(distances_by_hand(problem));
@@ -160,7 +154,7 @@ void bm_breadth_first_by_hand(benchmark::State& state) {
 // its callers in core make one.
 void bm_breadth_first(benchmark::State& state) {
   const Problem& problem = cached_problem(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
-  const std::vector<int> starts = starts_of(problem);
+  const std::vector<int> starts = problem.start_indices();
   for (auto _ : state) {
     gridsweep::BreadthFirst search(problem.grid());
     benchmark::DoNotOptimize(search.search(starts).size());
