@@ -26,7 +26,7 @@ COPY . .
 RUN --mount=type=cache,target=/root/.cache/ccache \
     cmake -S . -B /build -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER_LAUNCHER=ccache \
  && cmake --build /build -j"$(nproc)" --target gridsweep \
- && for dir in tests/core tests/partition; do make -C "/build/$dir" -j"$(nproc)"; done \
+ && for dir in tests/core tests/coverage tests/partition; do make -C "/build/$dir" -j"$(nproc)"; done \
  && if [ "$UNIT_TESTS" != 0 ]; then \
       GRIDSWEEP_PROPERTY_MAPS=20 ctest --test-dir /build -L '^unit$' --output-on-failure --no-tests=ignore -j"$(nproc)"; fi \
  && cmake --install /build --prefix /out/usr/local --strip

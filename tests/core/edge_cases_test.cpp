@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "core/planner.hpp"
-#include "generated_maps.hpp"
+#include "tests/support/generated_maps.hpp"
 #include "tests/support/drawn_map.hpp"
 #include "tests/support/plan_checks.hpp"
 

@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "core/planner.hpp"
-#include "generated_maps.hpp"
+#include "tests/support/generated_maps.hpp"
 #include "tests/property_count.hpp"
 #include "tests/support/plan_checks.hpp"
 

@@ -5,7 +5,7 @@
 
 #include "core/coverage/istc.hpp"
 #include "core/metrics.hpp"
-#include "generated_maps.hpp"
+#include "tests/support/generated_maps.hpp"
 #include "tests/support/drawn_map.hpp"
 
 namespace gridsweep {

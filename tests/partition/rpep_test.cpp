@@ -8,7 +8,7 @@
 #include "core/partition/redistribute.hpp"
 #include "core/partition/rpep.hpp"
 #include "core/validate.hpp"
-#include "generated_maps.hpp"
+#include "tests/support/generated_maps.hpp"
 #include "tests/support/drawn_map.hpp"
 
 namespace gridsweep {

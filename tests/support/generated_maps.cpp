@@ -1,4 +1,4 @@
-#include "generated_maps.hpp"
+#include "tests/support/generated_maps.hpp"
 
 #include <algorithm>
 #include <cstdio>
