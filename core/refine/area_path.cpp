@@ -313,13 +313,14 @@ void for_each_candidate(const Grid& grid, const std::vector<int>& cells, int sta
       visit(area, std::move(walks[way]), variant, static_cast<int>(way));
   };
   for (int parity = 0; parity < 4; ++parity) {
-    if (effort.variant.parity >= 0 && parity != effort.variant.parity) continue;
+    if (effort.variant.parity != PathVariant::kEither && parity != effort.variant.parity) continue;
     // Blocks start on global rows of parity / 2 and columns of parity % 2.
     const int pad_row = ((min_row - parity / 2) % 2 + 2) % 2;
     const int pad_col = ((min_col - parity % 2) % 2 + 2) % 2;
     const LocalArea area = crop(grid, cells, start, pad_row, pad_col);
     for (int rows_first = 1; rows_first >= 0; --rows_first) {
-      if (effort.variant.rows_first >= 0 && rows_first != effort.variant.rows_first) continue;
+      if (effort.variant.rows_first != PathVariant::kEither && rows_first != effort.variant.rows_first)
+        continue;
       if (any || kind == Kind::kCycles)
         visit_all(area, cycle_cover_walks(area, rows_first == 1, false), {parity, rows_first, Kind::kCycles});
       if ((any && effort.walks) || kind == Kind::kMatchedCycles)
@@ -328,7 +329,8 @@ void for_each_candidate(const Grid& grid, const std::vector<int>& cells, int sta
     }
     const bool first_parity = parity == std::max(effort.variant.parity, 0);
     if (first_parity && ((any && effort.walks) || kind == Kind::kRotationWalk))
-      visit(area, RotationWalk(area, 0.5, 2).run(), PathVariant{parity, -1, Kind::kRotationWalk}, 0);
+      visit(area, RotationWalk(area, 0.5, 2).run(),
+            PathVariant{parity, PathVariant::kEither, Kind::kRotationWalk}, 0);
   }
 }
 
@@ -357,7 +359,7 @@ struct BestPath {
               const PathEffort& effort, DistanceCache* tables) {
     constexpr double kEps = 1e-9;
     const bool fits = effort.turns_within > 0.0 && cost.time <= effort.turns_within + kEps;
-    if (effort.polish_kicks < 0 || path.cells.empty() || fits) return;
+    if (effort.polish_kicks == kNoPolish || path.cells.empty() || fits) return;
     const LocalArea area = crop(grid, cells, start, 0, 0);
     const int target = effort.turns_within > 0.0 ? static_cast<int>(effort.turns_within * speed + kEps) : 0;
     // A polished walk cannot be rebuilt from its variant: not weighed.
@@ -370,19 +372,19 @@ struct BestPath {
 
 }  // namespace
 
-CoveragePath plan_area_path(const Grid& grid, const std::vector<int>& cells, int start, double turn_cost,
-                            double speed, const PathEffort& effort, PathVariant* chosen,
-                            std::vector<PathChoice>* weighed, DistanceCache* tables) {
+AreaPath plan_area_path(const AreaPathQuery& query) {
   BestPath best;
+  AreaPath out;
+  std::vector<PathChoice>* weighed = query.keep_weighed ? &out.weighed : nullptr;
   // Weighed on local indices: only the winner is converted to grid cells.
   auto offer = [&](const LocalArea& area, std::vector<int> local, const PathVariant& variant, int way) {
-    best.offer(area, std::move(local), variant, turn_cost, speed, effort, weighed, way);
+    best.offer(area, std::move(local), variant, query.turn_cost, query.speed, query.effort, weighed, way);
   };
-  if (weighed != nullptr) weighed->clear();
-  for_each_candidate(grid, cells, start, effort, offer);
-  best.polish(grid, cells, start, turn_cost, speed, effort, tables);
-  if (chosen != nullptr) *chosen = best.variant;
-  return std::move(best.path);
+  for_each_candidate(query.grid, query.cells, query.start, query.effort, offer);
+  best.polish(query.grid, query.cells, query.start, query.turn_cost, query.speed, query.effort, query.tables);
+  out.path = std::move(best.path);
+  out.chosen = best.variant;
+  return out;
 }
 
 const PathChoice* best_choice(const std::vector<PathChoice>& weighed, double turns_within) {
@@ -393,16 +395,13 @@ const PathChoice* best_choice(const std::vector<PathChoice>& weighed, double tur
   return pick;
 }
 
-CoveragePath plan_area_path_from(const Grid& grid, const std::vector<int>& cells, int start, double turn_cost,
-                                 double speed, const PathEffort& effort,
-                                 const std::vector<PathChoice>& weighed, PathVariant* chosen,
-                                 DistanceCache* tables) {
-  const PathChoice* pick = best_choice(weighed, effort.turns_within);
+AreaPath plan_area_path_from(const AreaPathQuery& query, const std::vector<PathChoice>& weighed) {
+  const PathChoice* pick = best_choice(weighed, query.effort.turns_within);
   BestPath best;
-  if (pick != nullptr) best = {rebuilt_area_path(grid, cells, start, *pick), pick->cost, pick->variant};
-  best.polish(grid, cells, start, turn_cost, speed, effort, tables);
-  if (chosen != nullptr) *chosen = best.variant;
-  return std::move(best.path);
+  if (pick != nullptr)
+    best = {rebuilt_area_path(query.grid, query.cells, query.start, *pick), pick->cost, pick->variant};
+  best.polish(query.grid, query.cells, query.start, query.turn_cost, query.speed, query.effort, query.tables);
+  return AreaPath{.path = std::move(best.path), .chosen = best.variant, .weighed = {}};
 }
 
 CoveragePath rebuilt_area_path(const Grid& grid, const std::vector<int>& cells, int start,

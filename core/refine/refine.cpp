@@ -19,6 +19,8 @@ namespace gridsweep {
 
 namespace {
 
+using refine_detail::AreaPath;
+using refine_detail::AreaPathQuery;
 using refine_detail::better_within;
 using refine_detail::cost_of;
 using refine_detail::PathChoice;
@@ -351,15 +353,18 @@ class Refiner {
       if (chosen != nullptr) *chosen = known->chosen;
       return known->path;
     }
-    PlanMemo::Answer answer;
-    const int start = problem_.start_index(r);
-    if (const std::vector<PathChoice>* candidates = weighed_for(r, cells, effort)) {
-      answer.path = refine_detail::plan_area_path_from(grid_, cells, start, options_.turn_cost, speed(r),
-                                                       effort, *candidates, &answer.chosen, &tables_);
-    } else {
-      answer.path = plan_area_path(grid_, cells, start, options_.turn_cost, speed(r), effort, &answer.chosen,
-                                   nullptr, &tables_);
-    }
+    const AreaPathQuery query{.grid = grid_,
+                              .cells = cells,
+                              .start = problem_.start_index(r),
+                              .turn_cost = options_.turn_cost,
+                              .speed = speed(r),
+                              .effort = effort,
+                              .keep_weighed = false,
+                              .tables = &tables_};
+    const std::vector<PathChoice>* candidates = weighed_for(r, cells, effort);
+    AreaPath planned = candidates != nullptr ? refine_detail::plan_area_path_from(query, *candidates)
+                                             : plan_area_path(query);
+    PlanMemo::Answer answer{.path = std::move(planned.path), .chosen = planned.chosen};
     if (chosen != nullptr) *chosen = answer.chosen;
     memo_.store(r, cells, effort, answer);
     return std::move(answer.path);
@@ -401,10 +406,22 @@ class Refiner {
     ++stats_.iterations;
     const auto i = static_cast<std::size_t>(r);
     // Candidates to remember are planned afresh: the memo keeps answers only.
-    CoveragePath path = weighed != nullptr
-                            ? plan_area_path(grid_, s.cells[i], problem_.start_index(r), options_.turn_cost,
-                                             speed(r), effort, &s.variant[i], weighed, &tables_)
-                            : planned(r, s.cells[i], effort, &s.variant[i]);
+    CoveragePath path;
+    if (weighed != nullptr) {
+      AreaPath planned = plan_area_path(AreaPathQuery{.grid = grid_,
+                                                      .cells = s.cells[i],
+                                                      .start = problem_.start_index(r),
+                                                      .turn_cost = options_.turn_cost,
+                                                      .speed = speed(r),
+                                                      .effort = effort,
+                                                      .keep_weighed = true,
+                                                      .tables = &tables_});
+      path = std::move(planned.path);
+      s.variant[i] = planned.chosen;
+      *weighed = std::move(planned.weighed);
+    } else {
+      path = planned(r, s.cells[i], effort, &s.variant[i]);
+    }
     const PathCost cost = cost_for(r, path);
     if (better_within(cost, s.cost[i], effort.turns_within)) {
       s.paths[i] = std::move(path);

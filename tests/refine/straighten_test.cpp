@@ -81,8 +81,12 @@ CoveragePath depth_first_walk(std::uint64_t seed, int rows, int cols, int blocke
 /// region of a seeded random grid.
 CoveragePath planned_path(std::uint64_t seed, int rows, int cols, int blocked) {
   const auto a = testing_support::random_area(seed, rows, cols, blocked);
-  return refine_detail::plan_area_path(a.grid, a.cells, a.start, 0.0, 1.0,
-                                       PathEffort{{-1, -1, PathVariant::Kind::kAny}, seed % 2 == 0});
+  return refine_detail::plan_area_path(
+             {.grid = a.grid,
+              .cells = a.cells,
+              .start = a.start,
+              .effort = PathEffort{{-1, -1, PathVariant::Kind::kAny}, seed % 2 == 0}})
+      .path;
 }
 
 TEST(Straighten, LaysALoopBackInAfterThePathsEnd) {

@@ -14,8 +14,11 @@ using refine_detail::PathEffort;
 using refine_detail::PathVariant;
 
 CoveragePath cycles_path(const Grid& grid, const std::vector<int>& cells, int start) {
-  return refine_detail::plan_area_path(grid, cells, start, 0.0, 1.0,
-                                       PathEffort{{-1, -1, PathVariant::Kind::kCycles}, false});
+  return refine_detail::plan_area_path({.grid = grid,
+                                        .cells = cells,
+                                        .start = start,
+                                        .effort = PathEffort{{-1, -1, PathVariant::Kind::kCycles}, false}})
+      .path;
 }
 
 // A boustrophedon of an h x w rectangle turns 2 (min(h, w) - 1) times; a
