@@ -1,0 +1,68 @@
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "core/coverage/coverage_path.hpp"
+#include "core/options.hpp"
+#include "core/problem.hpp"
+#include "core/refine/area_path.hpp"
+#include "core/refine/distance_table.hpp"
+#include "core/refine/plan_memo.hpp"
+
+namespace gridsweep::refine_detail {
+
+/// Plans robots' sub-area paths for one refine call: plan_area_path at the
+/// request's turn cost and the robot's speed, answered from the memo when
+/// it was asked the same before, and from the candidates the finishing
+/// re-plan weighed when they are those it would weigh. Keeps the polishes'
+/// distance tables.
+class AreaPlanner {
+ public:
+  AreaPlanner(const Problem& problem, const PlanOptions& options) : problem_(problem), options_(options) {}
+
+  /// Robot r's cost of a path, at the request's turn cost and r's speed.
+  PathCost cost_for(int r, const CoveragePath& path) const;
+  /// The seed of robot r's polishes.
+  std::uint64_t polish_seed(int r) const { return options_.seed + static_cast<std::uint64_t>(r); }
+
+  /// plan_area_path for robot r, from the memo or the weighed candidates
+  /// when they answer it.
+  PlanMemo::Answer planned(int r, const std::vector<int>& cells, const PathEffort& effort);
+
+  /// The path a move gives robot r: planned the one way `variant` that won
+  /// for r before, which keeps a move's price at two cycle merges; or, when
+  /// polish_kicks is not kNoPolish, repaired from `before` (r's path until
+  /// the move) and polished with that many kicks.
+  CoveragePath for_move(int r, const std::vector<int>& cells, const PathVariant& variant,
+                        const CoveragePath& before, int polish_kicks);
+
+  /// Forgets the weighed candidates; those weighed from now on were
+  /// weighed with or without the walks as `walks` says.
+  void start_weighing(int robots, bool walks);
+  /// plan_area_path for robot r planned afresh (the memo keeps answers
+  /// only), its candidates kept for weighed_for.
+  AreaPath weigh(int r, const std::vector<int>& cells, const PathEffort& effort);
+  /// The candidates weighed for robot r, when they are those
+  /// plan_area_path would weigh for `cells` at `effort` (every variant, the
+  /// same walks); null otherwise.
+  const std::vector<PathChoice>* weighed_for(int r, const std::vector<int>& cells,
+                                             const PathEffort& effort) const;
+  /// The path of a candidate weighed for robot r's `cells`.
+  CoveragePath rebuilt(int r, const std::vector<int>& cells, const PathChoice& choice) const;
+
+ private:
+  AreaPathQuery query(int r, const std::vector<int>& cells, const PathEffort& effort, bool keep_weighed);
+
+  const Problem& problem_;
+  const PlanOptions& options_;
+  PlanMemo memo_;
+  DistanceCache tables_;
+  /// Per robot, the candidates weigh() weighed, and the cells they were
+  /// planned for.
+  std::vector<std::vector<PathChoice>> weighed_;
+  std::vector<std::vector<int>> weighed_cells_;
+  bool weighed_walks_ = false;  ///< whether those candidates include the walks
+};
+
+}  // namespace gridsweep::refine_detail
