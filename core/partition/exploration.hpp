@@ -9,9 +9,9 @@ namespace gridsweep::detail {
 
 /// std::hypot(drow, dcol) for every offset between two cells of a grid,
 /// computed once: the reward sums the distance to every other robot at
-/// every exploration step (on 512x512 with 64 robots hypot alone was 6 %
-/// of a whole plan), and a look-up of the same value keeps the partitions
-/// exactly as they were. Costs one double per cell of the grid.
+/// every exploration step, where hypot would be a sizeable share of a
+/// large plan's time, and a look-up of the same value leaves the
+/// partitions as hypot makes them. Costs one double per cell of the grid.
 class EuclideanDistances {
  public:
   explicit EuclideanDistances(const Grid& grid);

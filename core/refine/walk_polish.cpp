@@ -9,10 +9,9 @@ namespace gridsweep::refine_detail {
 namespace {
 
 /// A kick swaps two neighbouring stretches of at most this many cities, so
-/// the descent after it repairs a small region instead of the whole tour.
-/// Narrower kicks are cheaper but escape less: with 15 and 8, maze-32 went
-/// from 1.14 to 1.22 and 1.25 (llp/LB, seeds 1 and 2); 50 beat 30 on
-/// nearly every bench map at the same number of kicks.
+/// the descent after it repairs a small region instead of the whole tour;
+/// wide enough that a kick escapes the local optima of corridors, where
+/// narrower ones stay stuck (docs/decisions/0003-polish-kicks.md).
 constexpr int kKickWindow = 50;
 constexpr int kMaxSegment = 3;
 
