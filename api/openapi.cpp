@@ -203,7 +203,10 @@ constexpr std::string_view kDocument = R"openapi({
           "free_cells": {"type": "integer"}, "robots": {"type": "integer"}, "llp": {"type": "integer"}, "tpt": {"type": "integer"},
           "lower_bound": {"type": "integer"}, "llp_ratio": {"type": "number"}, "total_length": {"type": "integer"},
           "partition_ms": {"type": "number"}, "path_ms": {"type": "number"}, "total_ms": {"type": "number"},
-          "makespan_m": {"type": "number"}, "lower_bound_m": {"type": "number"}, "area_m2": {"type": "number"}
+          "makespan_m": {"type": "number"}, "lower_bound_m": {"type": "number"}, "area_m2": {"type": "number"},
+          "refine_stopped_by": {"type": "string", "enum": ["converged", "iteration_budget", "time_limit", "deadline"],
+                                "description": "what ended the refinement; absent when refine is false"},
+          "refine_iterations_run": {"type": "integer", "description": "iterations the refinement spent; absent when refine is false"}
         }
       },
       "Algorithm": {

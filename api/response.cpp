@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string_view>
 
 #include <nlohmann/json.hpp>
 
@@ -103,6 +104,16 @@ bool any_speed_other_than_one(const Problem& problem) {
                      [](const Robot& robot) { return robot.speed != 1.0; });
 }
 
+std::string_view refine_stop_name(RefineStop stop) {
+  switch (stop) {
+    case RefineStop::kConverged: return "converged";
+    case RefineStop::kIterationBudget: return "iteration_budget";
+    case RefineStop::kTimeLimit: return "time_limit";
+    case RefineStop::kDeadline: return "deadline";
+  }
+  return "converged";  // unreachable: the switch names every stop
+}
+
 json metrics_json(const PlanRequest& request, const Plan& plan) {
   const Problem& problem = request.problem;
   const Metrics& m = plan.metrics;
@@ -122,6 +133,11 @@ json metrics_json(const PlanRequest& request, const Plan& plan) {
   if (plan.options.turn_cost > 0.0) metrics["makespan_cost"] = ratio4(m.makespan_cost);
   if (any_speed_other_than_one(problem)) metrics["makespan_time"] = ratio4(m.makespan_time);
   if (request.frame) add_world_metrics(*request.frame, m, metrics);
+  // Absent when the plan was not refined, as the other optional figures.
+  if (m.refine_stopped_by) {
+    metrics["refine_stopped_by"] = refine_stop_name(*m.refine_stopped_by);
+    metrics["refine_iterations_run"] = m.refine_iterations_run;
+  }
   return metrics;
 }
 

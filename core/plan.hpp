@@ -1,5 +1,6 @@
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include "core/coverage/coverage_path.hpp"
@@ -15,6 +16,12 @@ struct RobotFigures {
   int turns = 0;   ///< 90-degree changes count 1, reversals 2
 };
 
+/// What ended the refinement: it converged (its search ran out of moves
+/// within its share of the iteration budget, and every finishing pass
+/// completed), the iteration budget ran out, options.time_limit_ms passed,
+/// or the request's deadline passed (or it was cancelled).
+enum class RefineStop { kConverged, kIterationBudget, kTimeLimit, kDeadline };
+
 /// The plan's figures, as DESIGN.md defines them.
 struct Metrics {
   int free_cells = 0;  ///< free cells planned for (unreachable ones excluded)
@@ -27,6 +34,9 @@ struct Metrics {
   int unreachable_cells = 0;   ///< free cells left out (options.unreachable = ignore)
   double makespan_cost = 0.0;  ///< max over robots of length + turn_cost * turns
   double makespan_time = 0.0;  ///< max over robots of length / speed
+  /// What ended the refinement; none when options.refine is false.
+  std::optional<RefineStop> refine_stopped_by;
+  int refine_iterations_run = 0;  ///< iterations the refinement spent (RefineStats::iterations)
 };
 
 struct Timings {

@@ -79,13 +79,18 @@ Plan plan(const Problem& requested, const PlanOptions& options, const Deadline& 
   out.paths = plan_paths(problem, out.partition, options, deadline);
   out.timings.path_ms = ms_since(t1);
 
+  RefineStats refined;
   if (options.refine) {
     const auto t2 = Clock::now();
-    out = refine(problem, out, options, deadline);
+    out = refine(problem, out, options, deadline, &refined);
     out.timings.refine_ms = ms_since(t2);
   }
 
   compute_metrics(problem, out);
+  if (options.refine) {
+    out.metrics.refine_stopped_by = refined.stopped_by;
+    out.metrics.refine_iterations_run = refined.iterations;
+  }
   out.metrics.unreachable_cells = static_cast<int>(unreachable.size());
   const std::vector<Violation> violations = validate(problem, out);
   if (!violations.empty()) {

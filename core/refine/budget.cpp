@@ -65,17 +65,19 @@ BudgetShares shares_of(const Problem& problem, int total) {
 }
 
 /// The request's deadline, brought forward to options.time_limit_ms from
-/// now when that is set.
-Deadline refine_deadline(const PlanOptions& options, const Deadline& outer) {
+/// now when that is set; `own_first` says whether it was.
+Deadline refine_deadline(const PlanOptions& options, const Deadline& outer, bool& own_first) {
+  own_first = false;
   if (options.time_limit_ms <= 0) return outer;
   const auto own = Deadline::Clock::now() + std::chrono::milliseconds(options.time_limit_ms);
+  own_first = own < outer.at();
   return Deadline(std::min(own, outer.at()));
 }
 
 }  // namespace
 
 Budget::Budget(const Problem& problem, const PlanOptions& options, const Deadline& outer)
-    : deadline_(refine_deadline(options, outer)),
+    : deadline_(refine_deadline(options, outer, own_limit_first_)),
       shares_(shares_of(problem,
                         options.refine_iterations > 0 ? options.refine_iterations : auto_total(problem))) {}
 

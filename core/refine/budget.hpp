@@ -4,6 +4,7 @@
 
 #include "core/deadline.hpp"
 #include "core/options.hpp"
+#include "core/plan.hpp"
 #include "core/problem.hpp"
 
 namespace gridsweep::refine_detail {
@@ -51,9 +52,13 @@ class Budget {
   /// Notes that time stopped a phase outside the budget's own checks.
   void note_time_stop() { stopped_by_time_ = true; }
   bool stopped_by_time() const { return stopped_by_time_; }
+  /// Which of the two stops time is: options.time_limit_ms when it falls
+  /// before the request's deadline, else the deadline.
+  RefineStop time_stop() const { return own_limit_first_ ? RefineStop::kTimeLimit : RefineStop::kDeadline; }
   const Deadline& deadline() const { return deadline_; }
 
  private:
+  bool own_limit_first_ = false;
   Deadline deadline_;
   BudgetShares shares_;
   int iterations_ = 0;

@@ -67,6 +67,15 @@ Start& search_starts(SearchContext& ctx, std::array<Start, 3>& starts) {
   return *best;
 }
 
+/// What ended the refinement: time when it stopped a phase, the iteration
+/// budget when the search used its whole share or the finishing passes
+/// ran out, else the search converged.
+RefineStop stop_of(const refine_detail::Budget& budget, bool search_cut) {
+  if (budget.stopped_by_time()) return budget.time_stop();
+  if (search_cut || budget.iterations() >= budget.shares().total) return RefineStop::kIterationBudget;
+  return RefineStop::kConverged;
+}
+
 }  // namespace
 
 // Three starts are searched, each with a share of the budget, then the
@@ -90,12 +99,14 @@ Plan refine(const Problem& problem, const Plan& plan, const PlanOptions& options
   done.start_objective = initial.objective();
   done.end_objective = done.start_objective;
   Plan out = plan;
+  bool search_cut = false;  ///< whether the best start's search used its whole share
   if (!ctx.budget.over()) {
     const int parity = refine_detail::best_block_parity(problem.grid());
     std::array<Start, 3> starts{Start{.state = initial, .parity = kSingleCells},
                                 Start{.state = initial, .parity = parity},
                                 Start{.state = initial, .parity = parity}};
     refine_detail::SearchState& best = search_starts(ctx, starts).state;
+    search_cut = ctx.budget.iterations() >= ctx.budget.shares().searches;
     refine_detail::finish(ctx, best);
     // The objective cannot rise (no pass keeps a worse path); the check
     // keeps the promise should a pass ever break that.
@@ -107,7 +118,7 @@ Plan refine(const Problem& problem, const Plan& plan, const PlanOptions& options
   }
   done.iterations = ctx.budget.iterations();
   done.accepted = ctx.counts.accepted;
-  done.stopped_by_time = ctx.budget.stopped_by_time();
+  done.stopped_by = stop_of(ctx.budget, search_cut);
   done.turns_straightened = ctx.counts.turns_straightened;
   if (stats != nullptr) *stats = done;
   return out;

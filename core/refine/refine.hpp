@@ -9,12 +9,18 @@ namespace gridsweep {
 
 /// What one refinement run did, for tests and benchmarks.
 struct RefineStats {
-  int iterations = 0;            ///< re-planned candidates, the unit of refine_iterations
-  int accepted = 0;              ///< candidates that replaced the current plan
-  bool stopped_by_time = false;  ///< the time limit or deadline ended it, not the budget
-  int turns_straightened = 0;    ///< turns the last pass took out at the same lengths
+  int iterations = 0;  ///< re-planned candidates, the unit of refine_iterations
+  int accepted = 0;    ///< candidates that replaced the current plan
+  RefineStop stopped_by = RefineStop::kConverged;
+  int turns_straightened = 0;  ///< turns the last pass took out at the same lengths
   double start_objective = 0.0;
   double end_objective = 0.0;
+
+  /// Whether the time limit or the deadline ended it, so that the plan
+  /// depends on timing.
+  bool stopped_by_time() const {
+    return stopped_by == RefineStop::kTimeLimit || stopped_by == RefineStop::kDeadline;
+  }
 };
 
 /// The refinement stage after partition + path planning (issue 7). It
@@ -28,7 +34,7 @@ struct RefineStats {
 /// `plan` (with turn_cost 0 and every speed 1 that is llp). Every sub-area
 /// stays connected and holds its start. Deterministic for a given
 /// options.seed and iteration budget, as long as neither options.time_limit_ms
-/// nor the deadline is what stops it (stats.stopped_by_time says which did).
+/// nor the deadline is what stops it (stats.stopped_by says what did).
 /// Does not throw DeadlineExceeded: when the deadline passes it returns the
 /// best plan found so far; an already passed deadline returns `plan` as is.
 /// Returns partition and paths; the caller recomputes the metrics.

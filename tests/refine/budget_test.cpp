@@ -1,6 +1,9 @@
 // Budget: how many iterations the refinement gets and how it shares them.
 #include "core/refine/budget.hpp"
 
+#include <chrono>
+#include <thread>
+
 #include <gtest/gtest.h>
 
 #include "tests/support/drawn_map.hpp"
@@ -67,6 +70,16 @@ TEST(Budget, APassedDeadlineStopsEveryPhaseAndIsRemembered) {
   Budget budget(two_robots(), options, Deadline(Deadline::Clock::now() - std::chrono::seconds(1)));
   EXPECT_TRUE(budget.over());
   EXPECT_TRUE(budget.stopped_by_time());
+  EXPECT_EQ(budget.time_stop(), RefineStop::kDeadline);
+}
+
+TEST(Budget, TellsItsOwnTimeLimitFromTheDeadline) {
+  PlanOptions options;
+  options.time_limit_ms = 1;
+  Budget budget(two_robots(), options, Deadline());
+  std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  EXPECT_TRUE(budget.over());
+  EXPECT_EQ(budget.time_stop(), RefineStop::kTimeLimit);
 }
 
 }  // namespace

@@ -123,7 +123,7 @@ TEST(RefineBudget, AnExpiredDeadlineReturnsThePlanAsItCame) {
     for (std::size_t r = 0; r < after.paths.size(); ++r)
       EXPECT_EQ(after.paths[r].cells, before.paths[r].cells);
     EXPECT_EQ(stats.iterations, 0);
-    EXPECT_TRUE(stats.stopped_by_time);
+    EXPECT_EQ(stats.stopped_by, RefineStop::kDeadline);
   }
 }
 
@@ -166,8 +166,20 @@ TEST(RefineBudget, IterationsStayWithinTheBudget) {
     RefineStats stats;
     refine(problem, before, options, Deadline{}, &stats);
     EXPECT_LE(stats.iterations, budget);
-    EXPECT_FALSE(stats.stopped_by_time);
+    EXPECT_EQ(stats.stopped_by, RefineStop::kIterationBudget) << budget;
   }
+}
+
+TEST(RefineBudget, ThePlansMetricsSayWhatEndedTheRefinement) {
+  const Problem problem = generated(7);
+  const Plan refined = plan(problem, PlanOptions{});
+  ASSERT_TRUE(refined.metrics.refine_stopped_by.has_value());
+  EXPECT_GT(refined.metrics.refine_iterations_run, 0);
+  PlanOptions small;
+  small.refine_iterations = 5;
+  EXPECT_EQ(plan(problem, small).metrics.refine_stopped_by, RefineStop::kIterationBudget);
+  EXPECT_EQ(plan(problem, small).metrics.refine_iterations_run, 5);
+  EXPECT_FALSE(plan(problem, unrefined()).metrics.refine_stopped_by.has_value());
 }
 
 TEST(RefineDeterminism, SameSeedAndIterationBudgetGiveTheSamePlan) {
