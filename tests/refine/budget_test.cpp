@@ -15,13 +15,13 @@ using refine_detail::Budget;
 using testing_support::drawn_problem;
 
 const Problem& two_robots() {
-  static const Problem problem = drawn_problem(R"(
+  static const Problem kProblem = drawn_problem(R"(
 0.......
 ........
 ........
 .......1
 )");
-  return problem;
+  return kProblem;
 }
 
 TEST(Budget, TakesTheRequestsIterationsOrOneFromTheProblemAlone) {
