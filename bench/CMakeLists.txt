@@ -29,5 +29,7 @@ if(BUILD_TESTING)
     add_test(NAME bench_sweep_turns COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/sweep_turns_test.py)
     set_tests_properties(bench_sweep_turns PROPERTIES LABELS bench-smoke WORKING_DIRECTORY
                                                       ${CMAKE_CURRENT_SOURCE_DIR})
+    add_test(NAME bench_tools COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bench_tools_test.py)
+    set_tests_properties(bench_tools PROPERTIES LABELS bench-smoke WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
   endif()
 endif()

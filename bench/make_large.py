@@ -43,12 +43,12 @@ def cross_aisle_columns(cols, rng):
     return aisle
 
 
-def warehouse_grid(rows, cols, rng):
+def warehouse_grid(rows, cols, rng, staging_rows=STAGING_ROWS):
     grid = blank(rows, cols)
     aisle_cols = cross_aisle_columns(cols, rng)
     rack = bytearray(FREE if c in aisle_cols else BLOCKED for c in range(cols))
-    row = STAGING_ROWS + rng.randint(1, 2)
-    while row < rows - STAGING_ROWS:
+    row = staging_rows + rng.randint(1, 2)
+    while row < rows - staging_rows:
         grid[row][:] = rack
         row += 1 + rng.randint(1, 2)
     return grid
@@ -59,14 +59,14 @@ def apart(a, b):
     return (a[0] + a[2] < b[0] or b[0] + b[2] < a[0]) or (a[1] + a[3] < b[1] or b[1] + b[3] < a[1])
 
 
-def open_grid(rows, cols, rng):
+def open_grid(rows, cols, rng, rectangles=RECTANGLES, side=RECTANGLE_SIDE):
     """Rectangles kept one cell apart and off the border, so the free cells stay one component."""
     grid = blank(rows, cols)
     placed = []
-    for _ in range(RECTANGLES * 20):
-        if len(placed) == RECTANGLES:
+    for _ in range(rectangles * 20):
+        if len(placed) == rectangles:
             break
-        h, w = rng.randint(*RECTANGLE_SIDE), rng.randint(*RECTANGLE_SIDE)
+        h, w = rng.randint(*side), rng.randint(*side)
         r, c = rng.randint(1, rows - h - 1), rng.randint(1, cols - w - 1)
         if all(apart((r, c, h, w), p) for p in placed):
             placed.append((r, c, h, w))
