@@ -109,15 +109,43 @@ def _axes_svg(chart, axes, x_ticks, y_ticks):
     return out
 
 
-def _free_spot(x, y, taken):
-    """Above-right of a point, else below-right, whichever no placed label is near; None if both are."""
-    for spot in ((x + 5, y - 6), (x + 5, y + 14)):
-        if all(abs(spot[0] - tx) > 24 or abs(spot[1] - ty) > 11 for tx, ty in taken):
-            return spot
+LABEL_CHAR_PX, LABEL_SIZE = 6.2, 10
+
+
+def _overlaps(a, b):
+    return a[0] < b[2] and b[0] < a[2] and a[1] < b[3] and b[1] < a[3]
+
+
+def _label_spot(x, y, text, taken):
+    """Where a point's label fits: (x, y, anchor) beside the point, clear of every box in taken, or None."""
+    width = LABEL_CHAR_PX * len(text) + 1
+    for lx, ly, anchor in ((x + 5, y - 6, "start"), (x + 5, y + 14, "start"),
+                           (x - 5, y - 6, "end"), (x - 5, y + 14, "end")):
+        left = lx if anchor == "start" else lx - width
+        box = (left, ly - LABEL_SIZE + 1, left + width, ly + 2)
+        inside = PLOT_LEFT <= box[0] and box[2] <= PLOT_RIGHT and PLOT_TOP <= box[1] and box[3] <= PLOT_BOTTOM
+        if inside and not any(_overlaps(box, t) for t in taken):
+            taken.append(box)
+            return lx, ly, anchor
     return None
 
 
-def _series_svg(series, axes, taken):
+def _labels_svg(chart, axes):
+    """Point labels, each kept off every point, marker and label drawn before it; one that fits nowhere is left out."""
+    taken = []
+    for s in chart.series:
+        taken.extend((axes.px(x) - 4, axes.py(y) - 4, axes.px(x) + 4, axes.py(y) + 4) for x, y in s.points)
+        taken.extend((axes.px(x) - 7, axes.py(y) - 7, axes.px(x) + 7, axes.py(y) + 7) for x, y in s.marked)
+    out = []
+    for s in chart.series:
+        for (x, y), label in zip(s.points, s.point_labels):
+            spot = _label_spot(axes.px(x), axes.py(y), label, taken)
+            if spot:
+                out.append(_text(spot[0], spot[1], label, spot[2], LABEL_SIZE, ' fill="%s"' % s.colour))
+    return out
+
+
+def _series_svg(series, axes):
     out = []
     if len(series.points) > 1:
         coords = " ".join("%.1f,%.1f" % (axes.px(x), axes.py(y)) for x, y in series.points)
@@ -126,11 +154,6 @@ def _series_svg(series, axes, taken):
             coords, series.colour, dash))
     for x, y in series.points:
         out.append('<circle cx="%.1f" cy="%.1f" r="3" fill="%s"/>' % (axes.px(x), axes.py(y), series.colour))
-    for (x, y), label in zip(series.points, series.point_labels):
-        spot = _free_spot(axes.px(x), axes.py(y), taken)
-        if spot:
-            taken.append(spot)
-            out.append(_text(spot[0], spot[1], label, size=10, extra=' fill="%s"' % series.colour))
     out.extend(_diamond(axes.px(x), axes.py(y), series.colour) for x, y in series.marked)
     return out
 
@@ -168,9 +191,9 @@ def render(chart):
             '<rect width="100%" height="100%" fill="white"/>',
             _text(PLOT_LEFT, 28, chart.title, size=15, extra=' font-weight="bold"')]
     body.extend(_axes_svg(chart, axes, x_ticks, y_ticks))
-    taken = []  # where point labels went, so that none lands on another
     for s in chart.series:
-        body.extend(_series_svg(s, axes, taken))
+        body.extend(_series_svg(s, axes))
+    body.extend(_labels_svg(chart, axes))
     body.extend(_legend_svg(chart))
     body.append(_text(PLOT_LEFT, HEIGHT - 12, chart.caption, size=11, extra=' fill="#555"'))
     body.append("</svg>")
