@@ -111,24 +111,28 @@ def short_count(n):
     return "%gk" % (n / 1000) if n >= 1000 and n % 100 == 0 else str(n)
 
 
+def chart_point(row, axis):
+    """(seconds, llp/LB) of a run; a log axis cannot show 0 s."""
+    return max(float(row[axis + "_s"]), 1e-3), float(row["llp_lb"])
+
+
 def series_of(rows, axis):
     """One svg_chart.Series a (map, threads): the ladder as a line, the default as a marker."""
-    key_of = {}
+    runs_of = {}
     for row in rows:
         if row["exit"] == 0:
-            key_of.setdefault((row["map"], row["threads"]), []).append(row)
-    maps = list(dict.fromkeys(m for m, _ in key_of))
-    threads = list(dict.fromkeys(t for _, t in key_of))
+            runs_of.setdefault((row["map"], row["threads"]), []).append(row)
+    maps = list(dict.fromkeys(m for m, _ in runs_of))
+    threads = list(dict.fromkeys(t for _, t in runs_of))
     series = []
-    for (name, t), group in key_of.items():
-        point = lambda r: (max(float(r[axis + "_s"]), 1e-3), float(r["llp_lb"]))
-        ladder = sorted((r for r in group if r["budget"] != AUTO), key=lambda r: r["budget"])
+    for (name, t), runs in runs_of.items():
+        ladder = sorted((r for r in runs if r["budget"] != AUTO), key=lambda r: r["budget"])
         label = name if len(threads) < 2 else "%s, %s thread%s" % (name, t, "" if t == 1 else "s")
         series.append(svg_chart.Series(
-            label=label, points=[point(r) for r in ladder],
+            label=label, points=[chart_point(r, axis) for r in ladder],
             colour=svg_chart.PALETTE[maps.index(name) % len(svg_chart.PALETTE)],
             dash=svg_chart.DASHES[threads.index(t) % len(svg_chart.DASHES)],
-            marked=[point(r) for r in group if r["budget"] == AUTO],
+            marked=[chart_point(r, axis) for r in runs if r["budget"] == AUTO],
             point_labels=[short_count(r["budget"]) for r in ladder]))
     return series
 
