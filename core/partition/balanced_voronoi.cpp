@@ -6,6 +6,8 @@
 #include <numeric>
 #include <vector>
 
+#include "core/partition/even_out.hpp"
+
 namespace gridsweep {
 
 namespace {
@@ -25,10 +27,7 @@ class BalancedVoronoi {
     key_.assign(static_cast<std::size_t>(grid_.size()), 0.0);
     queue_.reserve(static_cast<std::size_t>(grid_.free_count()));
     assign();
-    const int reachable = std::accumulate(sizes_.begin(), sizes_.end(), 0);
-    double speeds = 0.0;
-    for (const Robot& robot : problem.robots()) speeds += robot.speed;
-    for (const Robot& robot : problem.robots()) target_.push_back(reachable * robot.speed / speeds);
+    target_ = fair_shares(problem, Partition{owner_});
   }
 
   Partition run() {
@@ -61,6 +60,7 @@ class BalancedVoronoi {
         stale = 0;
       }
     }
+    even_out(problem_, best, target_, deadline_);
     return best;
   }
 

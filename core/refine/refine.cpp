@@ -29,11 +29,12 @@ SearchMode searching(int parity, int cap) {
 
 /// The searches of the starts, then of the best start: its state, once
 /// searched, is the one the finishing passes take.
-Start& search_starts(SearchContext& ctx, std::array<Start, 3>& starts) {
+Start& search_starts(SearchContext& ctx, std::array<Start, 4>& starts) {
   const refine_detail::BudgetShares& shares = ctx.budget.shares();
   Start& given = starts[0];
   Start& squared = starts[1];
-  Start& compact = starts[2];
+  Start& compact_squared = starts[2];
+  Start& compact = starts[3];
   // On small maps the budget is ample and the plan as given is searched
   // too: whole blocks fit a few dozen cells badly.
   if (shares.ample) {
@@ -49,7 +50,18 @@ Start& search_starts(SearchContext& ctx, std::array<Start, 3>& starts) {
     search(ctx, squared.state, searching(squared.parity, ctx.budget.cap_after(shares.per_start)));
   }
   if (ctx.budget.affords(ctx.robots()) && refine_detail::compact_owners(ctx, compact.state.owner)) {
-    refine_detail::square_up(ctx, compact.state, compact.parity);
+    // Squaring the compact split up re-attaches the cells it cuts off,
+    // which on maps of narrow passages hands whole rooms over; a search on
+    // whole blocks wins that back only on a roomy budget, so the split is
+    // searched as it is too, shared out again by the robots' rates first.
+    if (shares.roomy && ctx.budget.affords(2 * ctx.robots())) {
+      compact_squared.state.owner = compact.state.owner;
+      refine_detail::square_up(ctx, compact_squared.state, compact_squared.parity);
+      search(ctx, compact_squared.state,
+             searching(compact_squared.parity, ctx.budget.cap_after(shares.per_start)));
+    }
+    refine_detail::plan_owned(ctx, compact.state, compact.parity);
+    refine_detail::even_by_time(ctx, compact.state);
     const int cap = shares.roomy ? ctx.budget.cap_after(shares.per_start) : shares.searches;
     search(ctx, compact.state, searching(compact.parity, cap));
   }
@@ -78,11 +90,12 @@ RefineStop stop_of(const refine_detail::Budget& budget, bool search_cut) {
 
 }  // namespace
 
-// Three starts are searched, each with a share of the budget, then the
-// best of them with the rest: the partition squared up to whole 2x2 blocks
+// Up to four starts are searched, each with a share of the budget, then
+// the best of them with the rest: compact sub-areas of the right sizes as
+// they are; on roomy budgets, the partition squared up to whole 2x2 blocks
 // of the alignment the obstacles leave most blocks whole in, where cycle
-// merging is exact; compact sub-areas of the right sizes squared up the
-// same way; and, on small maps only, the plan as given. The finishing
+// merging is exact, and the compact sub-areas squared up the same way; and,
+// on small maps only, the plan as given. The finishing
 // passes keep a share of their own (BudgetShares), so a search that uses
 // all it may use is still followed by them.
 Plan refine(const Problem& problem, const Plan& plan, const PlanOptions& options, const Deadline& deadline,
@@ -102,9 +115,9 @@ Plan refine(const Problem& problem, const Plan& plan, const PlanOptions& options
   bool search_cut = false;  ///< whether the best start's search used its whole share
   if (!ctx.budget.over()) {
     const int parity = refine_detail::best_block_parity(problem.grid());
-    std::array<Start, 3> starts{Start{.state = initial, .parity = kSingleCells},
-                                Start{.state = initial, .parity = parity},
-                                Start{.state = initial, .parity = parity}};
+    std::array<Start, 4> starts{
+        Start{.state = initial, .parity = kSingleCells}, Start{.state = initial, .parity = parity},
+        Start{.state = initial, .parity = parity}, Start{.state = initial, .parity = kSingleCells}};
     refine_detail::SearchState& best = search_starts(ctx, starts).state;
     search_cut = ctx.budget.iterations() >= ctx.budget.shares().searches;
     refine_detail::finish(ctx, best);

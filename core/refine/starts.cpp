@@ -6,10 +6,14 @@
 #include <utility>
 
 #include "core/partition/balanced_voronoi.hpp"
+#include "core/partition/even_out.hpp"
 
 namespace gridsweep::refine_detail {
 
 namespace {
+
+/// Rounds of sharing the cells out at each robot's rate of covering them.
+constexpr int kTimeEvenRounds = 8;
 
 /// The robot whose start lies in each cell, kNoRobot elsewhere.
 std::vector<int> start_owners(const Problem& problem) {
@@ -118,7 +122,11 @@ void square_up(SearchContext& ctx, SearchState& s, int parity) {
     }
   }
   reconnect(ctx.problem, s);
-  list_cells(s, grid.size());
+  plan_owned(ctx, s, parity);
+}
+
+void plan_owned(SearchContext& ctx, SearchState& s, int parity) {
+  list_cells(s, ctx.grid().size());
   const PathEffort effort{
       .variant = {.parity = parity, .rows_first = PathVariant::kEither, .kind = PathVariant::Kind::kAny},
       .walks = true};
@@ -129,6 +137,28 @@ void square_up(SearchContext& ctx, SearchState& s, int parity) {
     s.paths[i] = std::move(planned.path);
     s.variant[i] = planned.chosen;
     s.cost[i] = ctx.planner.cost_for(r, s.paths[i]);
+  }
+}
+
+void even_by_time(SearchContext& ctx, SearchState& s) {
+  for (int round = 0; round < kTimeEvenRounds && ctx.budget.affords(ctx.robots()); ++round) {
+    std::vector<double> rates;
+    for (int r = 0; r < ctx.robots(); ++r) {
+      const auto i = static_cast<std::size_t>(r);
+      rates.push_back(static_cast<double>(s.cells[i].size()) / std::max(1.0, s.cost[i].time));
+    }
+    Partition partition{s.owner};
+    try {
+      even_out(ctx.problem, partition, fair_shares(ctx.problem, partition, rates), ctx.budget.deadline());
+    } catch (const DeadlineExceeded&) {
+      ctx.budget.note_time_stop();
+      return;
+    }
+    SearchState evened = s;
+    evened.owner = std::move(partition.owner);
+    plan_owned(ctx, evened, kSingleCells);
+    if (!evened.beats(s)) return;
+    s = std::move(evened);
   }
 }
 

@@ -24,10 +24,22 @@ SearchState state_of(const SearchContext& ctx, const Plan& plan);
 /// is planned again, an iteration each.
 void square_up(SearchContext& ctx, SearchState& s, int parity);
 
+/// Lists s's cells from s.owner and plans every path afresh with blocks
+/// of `parity` (kSingleCells for none), an iteration each.
+void plan_owned(SearchContext& ctx, SearchState& s, int parity);
+
+/// Shares the cells out again at the rate each robot covers its own: a
+/// robot whose path takes t for n cells gets a share in proportion to
+/// n / t, so that at those rates all would finish together. Sub-areas whose
+/// paths revisit much (1-wide aisles, dead ends) shrink at once, where the
+/// search would move a few cells a step. Kept while it lowers the
+/// objective, for a few rounds of an iteration a robot each.
+void even_by_time(SearchContext& ctx, SearchState& s);
+
 /// The compact start's owners: a weighted Voronoi split into sub-areas of
-/// the right sizes, since the partition's regions, grown cell by cell, can
-/// be ragged enough that no local move straightens them. False, owner
-/// untouched, when the deadline passes while the split is being tuned.
+/// the right sizes, evened out along chains of sub-areas, since the partition's regions, grown cell by cell,
+/// can be ragged enough that no local move straightens them. False, owner untouched, when the deadline passes
+/// while the split is being tuned.
 bool compact_owners(SearchContext& ctx, std::vector<int>& owner);
 
 }  // namespace gridsweep::refine_detail

@@ -1,4 +1,4 @@
-add_executable(partition_baselines_test darp_test.cpp voronoi_test.cpp baseline_invariants_test.cpp balanced_voronoi_test.cpp)
+add_executable(partition_baselines_test darp_test.cpp voronoi_test.cpp baseline_invariants_test.cpp balanced_voronoi_test.cpp even_out_test.cpp)
 target_link_libraries(partition_baselines_test PRIVATE gridsweep_core gridsweep_test_support GTest::gtest_main gridsweep_warnings)
 gtest_discover_tests(partition_baselines_test PROPERTIES LABELS unit)
 
