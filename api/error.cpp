@@ -80,15 +80,21 @@ nlohmann::json to_json(const ProblemDetails& problem) {
           {"errors", std::move(errors)}};
 }
 
-ProblemDetails problem_from_exception(const std::exception_ptr& error) {
-  // The exception's own text never reaches the client: it may name files,
-  // internals or memory figures, and a 500 says only that it is our fault.
+ProblemDetails deadline_exceeded(int timeout_ms) {
+  return make_problem(ErrorCode::kDeadlineExceeded,
+                      "planning took longer than " + std::to_string(timeout_ms) + " ms");
+}
+
+ProblemDetails problem_from_exception(const std::exception_ptr& error, int timeout_ms) {
+  // Only a client-caused failure's own type lets its text through: any other
+  // text may name files, internals or memory figures, and a 500 says only
+  // that it is our fault.
   try {
     std::rethrow_exception(error);
   } catch (const DeadlineExceeded&) {
-    return make_problem(ErrorCode::kDeadlineExceeded,
-                        "The plan was not finished within its deadline; raise options.timeout_ms or "
-                        "plan a smaller map.");
+    return deadline_exceeded(timeout_ms);
+  } catch (const UnreachableCells& unreachable) {
+    return make_problem(ErrorCode::kInvalidRequest, unreachable.what());
   } catch (const InvalidPlan&) {
     return make_problem(ErrorCode::kInternal,
                         "The planner produced a plan that failed its own checks; this is a bug in "

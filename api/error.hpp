@@ -57,10 +57,15 @@ inline constexpr std::string_view kProblemTypeBase = "https://gridsweep.dev/prob
 /// {"type", "title", "status", "detail", "errors": [{"path", "message"}]}
 nlohmann::json to_json(const ProblemDetails& problem);
 
-/// Maps an exception thrown by the core planner (carried across threads as
-/// an exception_ptr) to its problem: DeadlineExceeded gives
-/// kDeadlineExceeded, anything else kInternal. The exception's text is never
-/// put into the document.
-ProblemDetails problem_from_exception(const std::exception_ptr& error);
+/// The 504 of a plan not finished within its `timeout_ms`.
+ProblemDetails deadline_exceeded(int timeout_ms);
+
+/// Maps an exception thrown while planning a request with `timeout_ms`
+/// (carried across threads as an exception_ptr) to its problem: the
+/// client-caused DeadlineExceeded gives kDeadlineExceeded and
+/// UnreachableCells kInvalidRequest with its message; anything else,
+/// std::invalid_argument and std::logic_error from a bug included, gives
+/// kInternal, and then the exception's text is never put into the document.
+ProblemDetails problem_from_exception(const std::exception_ptr& error, int timeout_ms);
 
 }  // namespace gridsweep::api

@@ -53,9 +53,7 @@ std::optional<Problem> without_unreachable(const Problem& problem, const std::ve
   if (unreachable.empty()) return std::nullopt;
   switch (policy) {
     case UnreachablePolicy::kReject:
-      throw std::invalid_argument(std::to_string(unreachable.size()) + " free cells, the first at " +
-                                  to_string(problem.grid().cell(unreachable.front())) +
-                                  ", cannot be reached from any robot start");
+      throw UnreachableCells(unreachable.size(), problem.grid().cell(unreachable.front()));
     case UnreachablePolicy::kIgnore:
       return Problem(problem.grid().with_blocked(unreachable), problem.robots());
   }

@@ -1,5 +1,9 @@
 #pragma once
 
+#include <cstddef>
+#include <stdexcept>
+#include <string>
+
 #include "core/deadline.hpp"
 #include "core/options.hpp"
 #include "core/plan.hpp"
@@ -14,8 +18,18 @@ class InvalidPlan : public std::logic_error {
   using std::logic_error::logic_error;
 };
 
+/// Thrown when free cells cannot be reached from any robot start and
+/// options.unreachable is kReject: the request's fault. Its message names
+/// the cells only, so a caller may show it to the client.
+class UnreachableCells : public std::invalid_argument {
+ public:
+  UnreachableCells(std::size_t count, Cell first)
+      : std::invalid_argument(std::to_string(count) + " free cells, the first at " + to_string(first) +
+                              ", cannot be reached from any robot start") {}
+};
+
 /// The one entry point: partition, plan one path per robot, refine, compute
-/// the figures and validate the result. Throws std::invalid_argument when
+/// the figures and validate the result. Throws UnreachableCells when
 /// free cells are unreachable and options.unreachable is kReject,
 /// DeadlineExceeded when the deadline passes, InvalidPlan on a bug.
 Plan plan(const Problem& requested, const PlanOptions& options, const Deadline& deadline = {});

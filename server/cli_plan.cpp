@@ -13,9 +13,7 @@
 #include "api/error.hpp"
 #include "api/export/export.hpp"
 #include "api/json_text.hpp"
-#include "api/request.hpp"
-#include "api/response.hpp"
-#include "core/planner.hpp"
+#include "api/run_request.hpp"
 
 namespace gridsweep::server {
 
@@ -166,11 +164,17 @@ int print_result(const nlohmann::json& response, const PlanArgs& args, std::ostr
     out << as_text(response, args.pretty);
     return kExitPlanned;
   }
-  auto rendered = api::render_export(response, *args.export_query, args.pretty);
-  if (std::get_if<api::ProblemDetails>(&rendered)) {
+  const auto not_exported = [&] {
     return report(api::make_problem(api::ErrorCode::kInternal, "the plan could not be exported"), args.pretty,
                   err);
+  };
+  std::variant<api::Export, api::ProblemDetails> rendered;
+  try {
+    rendered = api::render_export(response, *args.export_query, args.pretty);
+  } catch (...) {
+    return not_exported();
   }
+  if (std::get_if<api::ProblemDetails>(&rendered)) return not_exported();
   const std::string& body = std::get<api::Export>(rendered).body;
   out << body;
   if (!body.ends_with('\n')) out << '\n';
@@ -187,20 +191,11 @@ int run_plan(const std::vector<std::string>& args, std::istream& in, std::ostrea
   const auto body = read_input(plan_args->file, in, err);
   if (!body) return kExitBadInput;
 
-  try {
-    // Inside the try: a parser fault must end as the internal-error
-    // document and exit code, not as an uncaught exception.
-    api::ParseResult parsed = api::parse_plan_request(std::string_view(*body), api::RequestLimits{});
-    if (const auto* problem = std::get_if<api::ProblemDetails>(&parsed))
-      return report(*problem, plan_args->pretty, err);
-    const auto& request = std::get<api::PlanRequest>(parsed);
-    const Deadline deadline = Deadline::after(std::chrono::milliseconds(request.timeout_ms));
-    const Plan plan = gridsweep::plan(request.problem, request.options, deadline);
-    const int status = print_result(api::plan_to_json(request, plan), *plan_args, out, err);
-    if (status != kExitPlanned) return status;
-  } catch (...) {
-    return report(api::problem_from_exception(std::current_exception()), plan_args->pretty, err);
-  }
+  api::RunOutcome ran = api::run_plan_request(std::string_view(*body), api::RequestLimits{});
+  if (const auto* failure = std::get_if<api::PlanFailure>(&ran))
+    return report(failure->problem, plan_args->pretty, err);
+  const int status = print_result(std::get<api::PlannedResponse>(ran).response, *plan_args, out, err);
+  if (status != kExitPlanned) return status;
   out.flush();
   return out ? kExitPlanned : kExitInternalError;
 }

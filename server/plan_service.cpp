@@ -5,12 +5,10 @@
 #include <ctime>
 #include <nlohmann/json.hpp>
 #include <random>
-#include <stdexcept>
 
 #include "api/json_text.hpp"
 #include "api/response.hpp"
 #include "core/deadline.hpp"
-#include "core/planner.hpp"
 
 namespace gridsweep::server {
 
@@ -111,8 +109,8 @@ std::string format_timestamp(std::int64_t epoch_ms) {
   return fmt::format("{}.{:03d}Z", text, static_cast<int>(epoch_ms % 1000));
 }
 
-PlanService::PlanService(const ServerConfig& config, Metrics& metrics)
-    : config_(config), metrics_(metrics), pool_(config.workers, config.queue) {
+PlanService::PlanService(const ServerConfig& config, Metrics& metrics, api::Planner planner)
+    : config_(config), metrics_(metrics), planner_(std::move(planner)), pool_(config.workers, config.queue) {
   metrics_.set_gauge_sources([this] { return pool_.queue_depth(); }, [this] { return pool_.busy(); },
                              pool_.workers());
 }
@@ -164,8 +162,10 @@ ServiceAnswer PlanService::plan_now(api::PlanRequest request, std::string body) 
   auto margin = std::chrono::milliseconds(job->request.timeout_ms) + std::chrono::seconds(2);
   if (finished.wait_for(margin) != std::future_status::ready) {
     job->cancel(CancelReason::kDeadline);
-    return problem_answer(api::ErrorCode::kDeadlineExceeded,
-                          fmt::format("planning took longer than {} ms", job->request.timeout_ms));
+    ServiceAnswer answer;
+    answer.problem = api::deadline_exceeded(job->request.timeout_ms);
+    answer.status = answer.problem->status();
+    return answer;
   }
   JobOutcome outcome = finished.get();
   if (outcome.problem) {
@@ -256,38 +256,53 @@ PlanService::JobOutcome PlanService::execute(Job& job) {
     job.deadline_at = std::chrono::steady_clock::now() + std::chrono::milliseconds(job.request.timeout_ms);
   }
   const auto started = std::chrono::steady_clock::now();
-  try {
-    Deadline deadline(job.deadline_at, &job.cancelled);
-    deadline.check();
-    Plan plan = gridsweep::plan(job.request.problem, job.request.options, deadline);
-    json result = api::plan_to_json(job.request, plan);
+  api::RunOutcome ran =
+      api::run_plan_request(job.request, Deadline(job.deadline_at, &job.cancelled), planner_);
+  if (auto* planned = std::get_if<api::PlannedResponse>(&ran)) {
+    json& result = planned->response;
     outcome.summary = summary_of(result);
     result["id"] = job.id;
     outcome.result = result.dump();
     outcome.outcome = PlanOutcome::kDone;
-  } catch (const DeadlineExceeded&) {
-    CancelReason why = job.reason.load();
-    outcome.keep_for_restart = why == CancelReason::kShutdown && job.async;
-    outcome.outcome = why == CancelReason::kDeleted || why == CancelReason::kShutdown
-                          ? PlanOutcome::kCancelled
-                          : PlanOutcome::kDeadlineExceeded;
-    outcome.problem =
-        why == CancelReason::kShutdown
-            ? api::make_problem(api::ErrorCode::kNotReady, "the service is shutting down")
-            : api::make_problem(api::ErrorCode::kDeadlineExceeded,
-                                fmt::format("planning took longer than {} ms", job.request.timeout_ms));
-  } catch (const std::invalid_argument& e) {
-    // The planner's own refusal of a problem (unreachable cells) is the
-    // client's fault and its message names the cells.
-    outcome.outcome = PlanOutcome::kInvalid;
-    outcome.problem = api::make_problem(api::ErrorCode::kInvalidRequest, e.what());
-  } catch (const std::exception& e) {
-    spdlog::error("plan {} failed: {}", job.id, e.what());
-    outcome.outcome = PlanOutcome::kInternalError;
-    outcome.problem = api::make_problem(api::ErrorCode::kInternal, "the planner failed; the error is logged");
+  } else {
+    outcome = failed(job, std::get<api::PlanFailure>(std::move(ran)));
   }
   metrics_.observe_planning_seconds(
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
+  return outcome;
+}
+
+PlanService::JobOutcome PlanService::failed(const Job& job, api::PlanFailure failure) {
+  JobOutcome outcome;
+  const CancelReason why = job.reason.load();
+  switch (failure.problem.code) {
+    case api::ErrorCode::kDeadlineExceeded:
+      // A cancelled job stops as one whose deadline passed; the service
+      // knows why it was cancelled.
+      outcome.keep_for_restart = why == CancelReason::kShutdown && job.async;
+      outcome.outcome = why == CancelReason::kDeleted || why == CancelReason::kShutdown
+                            ? PlanOutcome::kCancelled
+                            : PlanOutcome::kDeadlineExceeded;
+      if (why == CancelReason::kShutdown)
+        failure.problem = api::make_problem(api::ErrorCode::kNotReady, "the service is shutting down");
+      break;
+    case api::ErrorCode::kInvalidRequest: outcome.outcome = PlanOutcome::kInvalid; break;
+    case api::ErrorCode::kMalformedJson:
+    case api::ErrorCode::kBadRequest:
+    case api::ErrorCode::kNotFound:
+    case api::ErrorCode::kConflict:
+    case api::ErrorCode::kMethodNotAllowed:
+    case api::ErrorCode::kLengthRequired:
+    case api::ErrorCode::kBodyTooLarge:
+    case api::ErrorCode::kUnsupportedMediaType:
+    case api::ErrorCode::kQueueFull:
+    case api::ErrorCode::kNotReady:
+    case api::ErrorCode::kInternal:
+      spdlog::error("plan {} failed: {}", job.id, failure.log_text);
+      outcome.outcome = PlanOutcome::kInternalError;
+      break;
+  }
+  outcome.problem = std::move(failure.problem);
   return outcome;
 }
 

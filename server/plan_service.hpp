@@ -13,6 +13,7 @@
 #include "api/error.hpp"
 #include "api/export/export.hpp"
 #include "api/request.hpp"
+#include "api/run_request.hpp"
 #include "server/config.hpp"
 #include "server/metrics.hpp"
 #include "server/plan_store.hpp"
@@ -38,7 +39,8 @@ struct ServiceAnswer {
 /// store, runs jobs under their deadlines and keeps every accepted plan.
 class PlanService {
  public:
-  PlanService(const ServerConfig& config, Metrics& metrics);
+  /// `planner` is what every job runs; tests pass a stand-in.
+  PlanService(const ServerConfig& config, Metrics& metrics, api::Planner planner = gridsweep::plan);
   ~PlanService();
 
   /// Opens the store, prunes it and requeues work left by a previous process.
@@ -68,6 +70,7 @@ class PlanService {
   ServiceAnswer submit(std::shared_ptr<Job> job);
   void run(const std::shared_ptr<Job>& job);
   JobOutcome execute(Job& job);
+  JobOutcome failed(const Job& job, api::PlanFailure failure);
   void persist(const Job& job, const JobOutcome& outcome);
   void forget(const std::string& id);
   void cancel_all(CancelReason reason);
@@ -75,6 +78,7 @@ class PlanService {
 
   const ServerConfig config_;
   Metrics& metrics_;
+  const api::Planner planner_;
   std::unique_ptr<PlanStore> store_;
   WorkerPool pool_;
   std::atomic<Readiness> readiness_{Readiness::kStarting};

@@ -57,17 +57,25 @@ TEST(ProblemDetails, GivesEachCodeItsOwnSlugAndTheDocumentedStatus) {
 }
 
 TEST(ProblemFromException, MapsADeadlineTo504) {
-  const auto problem = problem_from_exception(std::make_exception_ptr(DeadlineExceeded()));
+  const auto problem = problem_from_exception(std::make_exception_ptr(DeadlineExceeded()), 250);
   EXPECT_EQ(problem.code, ErrorCode::kDeadlineExceeded);
   EXPECT_EQ(problem.status(), 504);
+  EXPECT_EQ(problem.detail, "planning took longer than 250 ms");
+}
+
+TEST(ProblemFromException, MapsUnreachableCellsTo422NamingThem) {
+  const auto problem = problem_from_exception(std::make_exception_ptr(UnreachableCells(3, {0, 4})), 250);
+  EXPECT_EQ(problem.status(), 422);
+  EXPECT_EQ(problem.detail, "3 free cells, the first at [0, 4], cannot be reached from any robot start");
 }
 
 TEST(ProblemFromException, NeverLeaksTheExceptionText) {
   const std::string secret = "InvalidPlan: cell 17 at /home/lead/core/planner.cpp:88";
   for (const auto& error :
        {std::make_exception_ptr(InvalidPlan(secret)), std::make_exception_ptr(std::runtime_error(secret)),
-        std::make_exception_ptr(std::invalid_argument(secret))}) {
-    const auto problem = problem_from_exception(error);
+        std::make_exception_ptr(std::invalid_argument(secret)),
+        std::make_exception_ptr(std::logic_error(secret))}) {
+    const auto problem = problem_from_exception(error, 250);
     EXPECT_EQ(problem.code, ErrorCode::kInternal);
     EXPECT_EQ(to_json(problem).dump().find("planner.cpp"), std::string::npos);
   }
