@@ -37,11 +37,15 @@ json waypoints_json(const MapFrame& frame, const CoveragePath& path) {
 // Distance between the centres of the first and last cell along the path.
 double path_length_m(const MapFrame& frame, int length) { return std::max(length - 1, 0) * frame.cell_m; }
 
-void add_world_figures(const PlanRequest& request, const Plan& plan, std::size_t r, json& robot) {
+/// A response's robots carry their paths; a summary's only their figures.
+enum class RobotDetail { kWithPaths, kFiguresOnly };
+
+void add_world_figures(const PlanRequest& request, const Plan& plan, std::size_t r, RobotDetail detail,
+                       json& robot) {
   const MapFrame& frame = *request.frame;
   const RobotFigures& figures = plan.robots.at(r);
   const double length_m = path_length_m(frame, figures.length);
-  robot["waypoints"] = waypoints_json(frame, plan.paths.at(r));
+  if (detail == RobotDetail::kWithPaths) robot["waypoints"] = waypoints_json(frame, plan.paths.at(r));
   robot["path_length_m"] = round_metres(length_m);
   if (r < request.motion.size() && request.motion[r].speed_m_per_s) {
     const RobotMotion& motion = request.motion[r];
@@ -50,7 +54,7 @@ void add_world_figures(const PlanRequest& request, const Plan& plan, std::size_t
   }
 }
 
-json robots_json(const PlanRequest& request, const Plan& plan) {
+json robots_json(const PlanRequest& request, const Plan& plan, RobotDetail detail) {
   const Problem& problem = request.problem;
   json robots = json::array();
   for (std::size_t r = 0; r < problem.robots().size(); ++r) {
@@ -59,10 +63,10 @@ json robots_json(const PlanRequest& request, const Plan& plan) {
     json entry = {{"id", robot.id},
                   {"start", cell_json(robot.start)},
                   {"area_cells", figures.area_cells},
-                  {"path", path_json(plan.paths.at(r))},
                   {"length", figures.length},
                   {"turns", figures.turns}};
-    if (request.frame) add_world_figures(request, plan, r, entry);
+    if (detail == RobotDetail::kWithPaths) entry["path"] = path_json(plan.paths.at(r));
+    if (request.frame) add_world_figures(request, plan, r, detail, entry);
     robots.push_back(std::move(entry));
   }
   return robots;
@@ -148,12 +152,18 @@ json algorithm_json(const PlanOptions& options) {
 }  // namespace
 
 nlohmann::json plan_to_json(const PlanRequest& request, const Plan& plan) {
-  json response = {{"robots", robots_json(request, plan)},
+  json response = {{"robots", robots_json(request, plan, RobotDetail::kWithPaths)},
                    {"assignment", assignment_json(request.problem.grid(), plan.partition)},
                    {"metrics", metrics_json(request, plan)},
                    {"algorithm", algorithm_json(plan.options)}};
   if (request.frame) response["map_frame"] = map_frame_json(request);
   return response;
+}
+
+nlohmann::json plan_summary(const PlanRequest& request, const Plan& plan) {
+  return {{"robots", robots_json(request, plan, RobotDetail::kFiguresOnly)},
+          {"metrics", metrics_json(request, plan)},
+          {"algorithm", algorithm_json(plan.options)}};
 }
 
 }  // namespace gridsweep::api

@@ -12,4 +12,8 @@ namespace gridsweep::api {
 /// timings aside.
 nlohmann::json plan_to_json(const PlanRequest& request, const Plan& plan);
 
+/// What a listing shows of a plan: the response's metrics and algorithm,
+/// and its robots without "path" and "waypoints".
+nlohmann::json plan_summary(const PlanRequest& request, const Plan& plan);
+
 }  // namespace gridsweep::api

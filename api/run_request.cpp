@@ -34,7 +34,7 @@ RunOutcome run_plan_request(const PlanRequest& request, const Deadline& deadline
     // A job cancelled or out of time while it waited is not started.
     deadline.check();
     const Plan plan = planner(request.problem, request.options, deadline);
-    return PlannedResponse{.response = plan_to_json(request, plan)};
+    return PlannedResponse{.response = plan_to_json(request, plan), .summary = plan_summary(request, plan)};
   } catch (...) {
     return failure_of(std::current_exception(), request.timeout_ms);
   }

@@ -19,6 +19,7 @@ using Planner = std::function<Plan(const Problem&, const PlanOptions&, const Dea
 /// A planned request.
 struct PlannedResponse {
   nlohmann::json response;  ///< the response document of DESIGN.md
+  nlohmann::json summary;   ///< what a listing shows of it (plan_summary)
 };
 
 /// A request that was not planned.

@@ -7,7 +7,7 @@
 #include <random>
 
 #include "api/json_text.hpp"
-#include "api/response.hpp"
+#include "api/stored_document.hpp"
 #include "core/deadline.hpp"
 
 namespace gridsweep::server {
@@ -63,24 +63,6 @@ std::string without_bom(std::string body) {
   return body;
 }
 
-std::string summary_of(const json& result) {
-  json summary = json::object();
-  for (const char* key : {"metrics", "algorithm"}) {
-    if (result.contains(key)) summary[key] = result[key];
-  }
-  if (result.contains("robots") && result["robots"].is_array()) {
-    json robots = json::array();
-    for (const auto& robot : result["robots"]) {
-      json brief = robot;
-      brief.erase("path");
-      brief.erase("waypoints");
-      robots.push_back(std::move(brief));
-    }
-    summary["robots"] = std::move(robots);
-  }
-  return summary.dump();
-}
-
 ServiceAnswer problem_answer(api::ErrorCode code, std::string detail, int retry_after_s = 0) {
   ServiceAnswer answer;
   answer.problem = api::make_problem(code, std::move(detail));
@@ -89,8 +71,14 @@ ServiceAnswer problem_answer(api::ErrorCode code, std::string detail, int retry_
   return answer;
 }
 
-std::string timestamp_or_null(std::int64_t ms) {
-  return ms == 0 ? "null" : json(format_timestamp(ms)).dump();
+json timestamp_or_null(std::int64_t ms) { return ms == 0 ? json(nullptr) : json(format_timestamp(ms)); }
+
+/// The members every stored plan's document starts with, in this order.
+nlohmann::ordered_json plan_fields(const StoredPlan& row) {
+  return {{"id", row.id},
+          {"status", to_string(row.status)},
+          {"submitted_at", timestamp_or_null(row.submitted_ms)},
+          {"finished_at", timestamp_or_null(row.finished_ms)}};
 }
 
 }  // namespace
@@ -197,8 +185,10 @@ ServiceAnswer PlanService::plan_later(api::PlanRequest request, std::string body
   ServiceAnswer answer;
   answer.status = 202;
   answer.plan_id = job->id;
-  answer.body = fmt::format(R"({{"id":"{}","status":"queued","submitted_at":"{}"}})", job->id,
-                            format_timestamp(job->submitted_ms));
+  answer.body =
+      nlohmann::ordered_json{
+          {"id", job->id}, {"status", "queued"}, {"submitted_at", format_timestamp(job->submitted_ms)}}
+          .dump();
   return answer;
 }
 
@@ -260,7 +250,7 @@ PlanService::JobOutcome PlanService::execute(Job& job) {
       api::run_plan_request(job.request, Deadline(job.deadline_at, &job.cancelled), planner_);
   if (auto* planned = std::get_if<api::PlannedResponse>(&ran)) {
     json& result = planned->response;
-    outcome.summary = summary_of(result);
+    outcome.summary = planned->summary.dump();
     result["id"] = job.id;
     outcome.result = result.dump();
     outcome.outcome = PlanOutcome::kDone;
@@ -331,13 +321,11 @@ ServiceAnswer PlanService::find(const std::string& id) {
     return problem_answer(api::ErrorCode::kNotFound, "no plan has the id '" + api::echo_ascii(id) + "'");
   ServiceAnswer answer;
   answer.plan_id = row->id;
-  answer.body =
-      fmt::format(R"({{"id":{},"status":"{}","submitted_at":{},"finished_at":{},"request":{})",
-                  json(row->id).dump(), to_string(row->status), timestamp_or_null(row->submitted_ms),
-                  timestamp_or_null(row->finished_ms), row->request);
-  if (row->status == PlanStatus::kDone) answer.body += ",\"result\":" + row->result;
-  if (row->status == PlanStatus::kFailed) answer.body += ",\"error\":" + row->error;
-  answer.body += "}";
+  const bool done = row->status == PlanStatus::kDone;
+  const bool failed = row->status == PlanStatus::kFailed;
+  answer.body = api::object_with_stored(
+      plan_fields(*row),
+      {{"request", row->request}, {"result", done ? row->result : ""}, {"error", failed ? row->error : ""}});
   return answer;
 }
 
@@ -369,21 +357,14 @@ ServiceAnswer PlanService::export_plan(const std::string& id, const api::ExportQ
 }
 
 ServiceAnswer PlanService::list(int limit) {
-  std::string body = "{\"plans\":[";
-  bool first = true;
+  std::vector<std::string> plans;
   for (const auto& row : store_->latest(limit)) {
-    if (!first) body += ",";
-    first = false;
-    body += fmt::format(R"({{"id":{},"status":"{}","submitted_at":{},"finished_at":{})", json(row.id).dump(),
-                        to_string(row.status), timestamp_or_null(row.submitted_ms),
-                        timestamp_or_null(row.finished_ms));
-    if (!row.summary.empty()) body += ",\"summary\":" + row.summary;
-    if (!row.error.empty()) body += ",\"error\":" + row.error;
-    body += "}";
+    plans.push_back(
+        api::object_with_stored(plan_fields(row), {{"summary", row.summary}, {"error", row.error}}));
   }
-  body += "]}";
   ServiceAnswer answer;
-  answer.body = std::move(body);
+  answer.body =
+      api::object_with_stored(nlohmann::ordered_json::object(), {{"plans", api::array_of_texts(plans)}});
   return answer;
 }
 

@@ -6,7 +6,7 @@ target_link_libraries(api_tests PRIVATE gridsweep_api GTest::gtest_main gridswee
 target_include_directories(api_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 gtest_discover_tests(api_tests PROPERTIES LABELS api)
 
-add_executable(api_golden_tests golden_test.cpp)
+add_executable(api_golden_tests golden_test.cpp stored_document_test.cpp)
 target_link_libraries(api_golden_tests PRIVATE gridsweep_api gridsweep_test_support GTest::gtest_main gridsweep_warnings)
 target_compile_definitions(api_golden_tests PRIVATE GRIDSWEEP_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/docs/examples")
 # GRIDSWEEP_UPDATE_GOLDEN=1 in the environment rewrites the golden files
