@@ -151,39 +151,38 @@ TEST(ExportsWhileBusy, APlanThatIsNotDoneIs409) {
   TempDir dir;
   ServerConfig config = test_config(dir.path());
   config.workers = 1;
-  TestServer server(config);
+  const HeldPlanner held;
+  TestServer server(config, held.planner());
   auto client = server.client();
-  // The slow plan holds the only worker, so the small one stays queued.
-  auto slow = client.Post("/v1/plans", {{"Prefer", "respond-async"}}, large_plan_body(300, 2, 60'000),
-                          "application/json");
-  ASSERT_TRUE(slow && slow->status == 202);
+  // The held plan keeps the only worker, so the next one stays queued.
+  auto running =
+      client.Post("/v1/plans", {{"Prefer", "respond-async"}}, small_plan_body(), "application/json");
+  ASSERT_TRUE(running && running->status == 202);
+  ASSERT_TRUE(held.wait_started());
   auto queued =
       client.Post("/v1/plans", {{"Prefer", "respond-async"}}, small_plan_body(), "application/json");
   ASSERT_TRUE(queued && queued->status == 202);
-  const std::string queued_id = json::parse(queued->body)["id"];
-  const std::string slow_id = json::parse(slow->body)["id"];
-  auto answer = client.Get("/v1/plans/" + queued_id + "/export?format=geojson");
-  expect_problem(answer, 409);
-  EXPECT_NE(json::parse(answer->body)["detail"].get<std::string>().find("is queued"), std::string::npos)
-      << answer->body;
-  client.Delete("/v1/plans/" + queued_id);
-  client.Delete("/v1/plans/" + slow_id);
+  for (const auto* plan : {&running, &queued}) {
+    const std::string id = json::parse((*plan)->body)["id"];
+    auto answer = client.Get("/v1/plans/" + id + "/export?format=geojson");
+    expect_problem(answer, 409);
+    const std::string state = plan == &running ? "is running" : "is queued";
+    EXPECT_NE(json::parse(answer->body)["detail"].get<std::string>().find(state), std::string::npos)
+        << answer->body;
+  }
 }
 
+// A held plan runs until its deadline passes, so a 1 ms budget fails it.
 TEST(ExportsOfFailures, AFailedPlanIs409) {
   TempDir dir;
-  TestServer server(test_config(dir.path()));
+  const HeldPlanner held;
+  TestServer server(test_config(dir.path()), held.planner());
   auto client = server.client();
-  auto accepted =
-      client.Post("/v1/plans", {{"Prefer", "respond-async"}}, large_plan_body(300, 1, 1), "application/json");
+  auto accepted = client.Post("/v1/plans", {{"Prefer", "respond-async"}},
+                              plan_body({"...."}, {{0, 0}}, {{"timeout_ms", 1}}), "application/json");
   ASSERT_TRUE(accepted && accepted->status == 202);
   const std::string id = json::parse(accepted->body)["id"];
-  std::string status;
-  for (int i = 0; i < 3000 && status != "failed" && status != "done"; ++i) {
-    status = json::parse(client.Get("/v1/plans/" + id)->body)["status"];
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  ASSERT_EQ(status, "failed") << "a 1 ms budget on 90000 cells fails";
+  ASSERT_EQ(wait_finished(client, id)["status"], "failed");
   auto answer = client.Get("/v1/plans/" + id + "/export?format=csv");
   expect_problem(answer, 409);
   EXPECT_NE(json::parse(answer->body)["detail"].get<std::string>().find("is failed"), std::string::npos);
@@ -197,11 +196,10 @@ TEST_F(Exports, MetricsLabelTheExportRoute) {
       "gridsweep_http_requests_total{method=\"GET\",route=\"/v1/plans/{id}/export\",status=\"200\"} 1";
   std::string text;
   // httplib counts a request just after its answer is sent.
-  for (int i = 0; i < 100 && text.find(needle) == std::string::npos; ++i) {
+  EXPECT_TRUE(eventually([&] {
     text = client.Get("/metrics")->body;
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  EXPECT_NE(text.find(needle), std::string::npos) << text;
+    return text.find(needle) != std::string::npos;
+  })) << text;
 }
 
 TEST(ExportRouteLabel, NamesTheExportRouteAndNothingElse) {

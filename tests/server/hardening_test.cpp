@@ -216,11 +216,12 @@ TEST(HardeningSockets, HealthAnswersWithIdleAndSlowlorisSocketsAndBusyWorkers) {
   TempDir dir;
   ServerConfig config = test_config(dir.path());
   config.workers = 1;
-  TestServer server(config);
+  const HeldPlanner held;
+  TestServer server(config, held.planner());
   auto client = server.client();
-  auto busy = client.Post("/v1/plans", {{"Prefer", "respond-async"}}, large_plan_body(300, 2, 60'000),
-                          "application/json");
+  auto busy = client.Post("/v1/plans", {{"Prefer", "respond-async"}}, small_plan_body(), "application/json");
   ASSERT_TRUE(busy && busy->status == 202);
+  ASSERT_TRUE(held.wait_started());
   std::vector<int> sockets;
   for (int i = 0; i < 32; ++i) sockets.push_back(open_socket(server.port()));
   std::vector<int> slow;
@@ -237,7 +238,6 @@ TEST(HardeningSockets, HealthAnswersWithIdleAndSlowlorisSocketsAndBusyWorkers) {
   }
   for (int fd : sockets) ::close(fd);
   for (int fd : slow) ::close(fd);
-  client.Delete("/v1/plans/" + json::parse(busy->body)["id"].get<std::string>());
 }
 
 }  // namespace

@@ -12,20 +12,6 @@ namespace {
 
 using nlohmann::json;
 
-json wait_finished(httplib::Client& client, const std::string& id, std::chrono::seconds limit) {
-  json record;
-  const auto until = std::chrono::steady_clock::now() + limit;
-  while (std::chrono::steady_clock::now() < until) {
-    auto answer = client.Get("/v1/plans/" + id);
-    if (answer && answer->status == 200) {
-      record = json::parse(answer->body);
-      if (record["status"] == "done" || record["status"] == "failed") return record;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-  return record;
-}
-
 TEST(Lifecycle, StoredPlansSurviveARestart) {
   TempDir dir;
   std::string id;
@@ -51,20 +37,22 @@ TEST(Lifecycle, QueuedJobsLeftByADrainFinishAfterRestart) {
   {
     ServerConfig config = test_config(dir.path());
     config.workers = 1;
-    TestServer server(config);
+    const HeldPlanner held;
+    TestServer server(config, held.planner());
     auto client = server.client();
     for (int i = 0; i < 3; ++i) {
-      auto answer = client.Post("/v1/plans", {{"Prefer", "respond-async"}}, large_plan_body(60, 2, 60'000),
-                                "application/json");
+      auto answer =
+          client.Post("/v1/plans", {{"Prefer", "respond-async"}}, small_plan_body(), "application/json");
       ASSERT_TRUE(answer && answer->status == 202);
       ids.push_back(json::parse(answer->body)["id"]);
     }
+    ASSERT_TRUE(held.wait_started());
     server.drain(std::chrono::milliseconds(0));
   }
   TestServer again(test_config(dir.path()));
   auto client = again.client();
   for (const auto& id : ids) {
-    const json record = wait_finished(client, id, std::chrono::seconds(120));
+    const json record = wait_finished(client, id);
     EXPECT_EQ(record["status"], "done") << id << " " << record.dump().substr(0, 300);
   }
 }
@@ -73,31 +61,24 @@ TEST(Lifecycle, ReadinessFailsWhileDraining) {
   TempDir dir;
   ServerConfig config = test_config(dir.path());
   config.workers = 1;
-  TestServer server(config);
+  const HeldPlanner held;
+  TestServer server(config, held.planner());
   auto client = server.client();
   auto running = std::async(std::launch::async, [&server] {
-    return server.client().Post("/v1/plans", large_plan_body(300, 2, 60'000), "application/json");
+    return server.client().Post("/v1/plans", small_plan_body(), "application/json");
   });
-  // Drain only once the plan is on a worker: a fixed sleep is too short
-  // under the sanitizers, where parsing the large body alone takes longer.
-  for (int i = 0; i < 3000; ++i) {
-    auto metrics = client.Get("/metrics");
-    if (metrics && metrics->body.find("gridsweep_workers_busy 1") != std::string::npos) break;
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
+  ASSERT_TRUE(held.wait_started());
   auto draining =
       std::async(std::launch::async, [&server] { server.drain(std::chrono::milliseconds(60'000)); });
-  int ready_status = 0;
-  for (int i = 0; i < 100 && ready_status != 503; ++i) {
+  EXPECT_TRUE(eventually([&] {
     auto ready = client.Get("/readyz");
-    if (ready) ready_status = ready->status;
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  EXPECT_EQ(ready_status, 503);
+    return ready && ready->status == 503;
+  }));
   auto refused = client.Post("/v1/plans", small_plan_body(), "application/json");
   if (refused) {
     EXPECT_EQ(refused->status, 503);
   }
+  held.release();
   auto answer = running.get();
   ASSERT_TRUE(answer);
   EXPECT_EQ(answer->status, 200) << "an in-flight plan finishes during the grace period";
@@ -123,11 +104,10 @@ TEST_F(Child, JobKilledWhileRunningFinishesAfterRestart) {
     ASSERT_TRUE(answer && answer->status == 202);
     id = json::parse(answer->body)["id"];
     std::string status;
-    for (int i = 0; i < 1000 && status != "running"; ++i) {
+    eventually([&] {
       status = json::parse(client.Get("/v1/plans/" + id)->body)["status"];
-      if (status == "done") break;
-      std::this_thread::sleep_for(std::chrono::milliseconds(2));
-    }
+      return status == "running" || status == "done";
+    });
     ASSERT_EQ(status, "running") << "the job must be caught while it runs";
     server.signal(SIGKILL);
     EXPECT_EQ(server.wait_exit(std::chrono::seconds(10)), 128 + SIGKILL);
@@ -148,13 +128,13 @@ TEST_F(Child, SigtermDrainsInFlightWorkAndExitsZero) {
   auto in_flight = std::async(std::launch::async, [&server, &body] {
     return server.client(120).Post("/v1/plans", body, "application/json");
   });
-  // Signal only once the plan is on the worker (see ReadinessFailsWhileDraining).
+  // A child process plans for real, so the plan must be large enough to be
+  // still running; signal only once it is on the worker.
   auto probe = server.client(5);
-  for (int i = 0; i < 3000; ++i) {
+  eventually([&] {
     auto metrics = probe.Get("/metrics");
-    if (metrics && metrics->body.find("gridsweep_workers_busy 1") != std::string::npos) break;
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
+    return metrics && metrics->body.find("gridsweep_workers_busy 1") != std::string::npos;
+  });
   server.signal(SIGTERM);
   auto answer = in_flight.get();
   ASSERT_TRUE(answer) << "the in-flight plan is answered, not dropped";

@@ -45,88 +45,72 @@ TEST(Load, FullQueueAnswers503WithRetryAfter) {
   ServerConfig config = test_config(dir.path());
   config.workers = 1;
   config.queue = 1;
-  TestServer server(config);
+  const HeldPlanner held;
+  TestServer server(config, held.planner());
   auto client = server.client();
-  const std::string slow = large_plan_body(300, 2, 60'000);
-  int accepted = 0;
-  int refused = 0;
-  std::vector<std::string> ids;
-  for (int i = 0; i < 6; ++i) {
-    auto answer = client.Post("/v1/plans", {{"Prefer", "respond-async"}}, slow, "application/json");
+  auto post_async = [&] {
+    return client.Post("/v1/plans", {{"Prefer", "respond-async"}}, small_plan_body(), "application/json");
+  };
+  auto running = post_async();
+  ASSERT_TRUE(running && running->status == 202);
+  ASSERT_TRUE(held.wait_started());
+  auto queued = post_async();
+  ASSERT_TRUE(queued && queued->status == 202) << "one plan may wait while the worker is busy";
+  for (int i = 0; i < 4; ++i) {
+    auto answer = post_async();
     ASSERT_TRUE(answer);
-    if (answer->status == 202) {
-      ++accepted;
-      ids.push_back(json::parse(answer->body)["id"]);
-    } else {
-      ASSERT_EQ(answer->status, 503) << answer->body;
-      EXPECT_FALSE(answer->get_header_value("Retry-After").empty());
-      EXPECT_EQ(json::parse(answer->body)["status"], 503);
-      ++refused;
-    }
+    ASSERT_EQ(answer->status, 503) << answer->body;
+    EXPECT_FALSE(answer->get_header_value("Retry-After").empty());
+    EXPECT_EQ(json::parse(answer->body)["status"], 503);
   }
-  EXPECT_LE(accepted, 2) << "one running and one queued at most";
-  EXPECT_GE(refused, 4);
   // A synchronous plan is refused the same way while the queue is full.
   auto sync = client.Post("/v1/plans", small_plan_body(), "application/json");
   ASSERT_TRUE(sync);
   EXPECT_EQ(sync->status, 503);
-  for (const auto& id : ids) client.Delete("/v1/plans/" + id);
 }
 
+// A held plan runs until its deadline passes, so a 1 ms budget misses it.
 TEST(Load, MissedDeadlineAnswers504) {
   TempDir dir;
-  TestServer server(test_config(dir.path()));
+  const HeldPlanner held;
+  TestServer server(test_config(dir.path()), held.planner());
   auto client = server.client();
-  auto answer = client.Post("/v1/plans", large_plan_body(300, 2, 1), "application/json");
+  const std::string body = plan_body({"...."}, {{0, 0}}, {{"timeout_ms", 1}});
+  auto answer = client.Post("/v1/plans", body, "application/json");
   ASSERT_TRUE(answer);
   EXPECT_EQ(answer->status, 504) << answer->body.substr(0, 300);
   EXPECT_EQ(json::parse(answer->body)["status"], 504);
 
-  auto accepted =
-      client.Post("/v1/plans", {{"Prefer", "respond-async"}}, large_plan_body(300, 2, 1), "application/json");
+  auto accepted = client.Post("/v1/plans", {{"Prefer", "respond-async"}}, body, "application/json");
   ASSERT_TRUE(accepted && accepted->status == 202);
-  const std::string id = json::parse(accepted->body)["id"];
-  json record;
-  for (int i = 0; i < 500; ++i) {
-    record = json::parse(client.Get("/v1/plans/" + id)->body);
-    if (record["status"] == "failed" || record["status"] == "done") break;
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
+  const json record = wait_finished(client, json::parse(accepted->body)["id"]);
   ASSERT_EQ(record["status"], "failed");
   EXPECT_EQ(record["error"]["status"], 504);
   // The outcome is counted right after it is stored, so the count may trail the GET by a moment.
   std::string metrics;
-  for (int i = 0; i < 200 && metrics.find("deadline_exceeded\"} 2") == std::string::npos; ++i) {
+  EXPECT_TRUE(eventually([&] {
     metrics = client.Get("/metrics")->body;
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  EXPECT_NE(metrics.find("gridsweep_plans_total{outcome=\"deadline_exceeded\"} 2"), std::string::npos)
-      << metrics;
+    return metrics.find("gridsweep_plans_total{outcome=\"deadline_exceeded\"} 2") != std::string::npos;
+  })) << metrics;
 }
 
 TEST(Load, HealthAnswersWhileEveryWorkerIsBusy) {
   TempDir dir;
   ServerConfig config = test_config(dir.path());
   config.workers = 1;
-  TestServer server(config);
+  const HeldPlanner held;
+  TestServer server(config, held.planner());
   auto client = server.client();
-  auto accepted = client.Post("/v1/plans", {{"Prefer", "respond-async"}}, large_plan_body(300, 2, 60'000),
-                              "application/json");
+  auto accepted =
+      client.Post("/v1/plans", {{"Prefer", "respond-async"}}, small_plan_body(), "application/json");
   ASSERT_TRUE(accepted && accepted->status == 202);
-  const std::string id = json::parse(accepted->body)["id"];
-  std::string status = "queued";
-  for (int i = 0; i < 200 && status == "queued"; ++i) {
-    status = json::parse(client.Get("/v1/plans/" + id)->body)["status"];
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
+  ASSERT_TRUE(held.wait_started());
   auto health = client.Get("/healthz");
   ASSERT_TRUE(health);
   EXPECT_EQ(health->status, 200);
   auto metrics = client.Get("/metrics");
-  if (json::parse(client.Get("/v1/plans/" + id)->body)["status"] == "running") {
-    EXPECT_NE(metrics->body.find("gridsweep_workers_busy 1"), std::string::npos);
-  }
-  client.Delete("/v1/plans/" + id);
+  ASSERT_TRUE(metrics);
+  EXPECT_NE(metrics->body.find("gridsweep_workers_busy 1"), std::string::npos);
 }
 
 }  // namespace

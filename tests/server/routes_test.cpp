@@ -107,15 +107,8 @@ TEST_F(Routes, AsyncPlanIsAcceptedThenDone) {
   expect_schema(answer->body, "Accepted");
   const std::string id = json::parse(answer->body)["id"];
   EXPECT_EQ(answer->get_header_value("Location"), "/v1/plans/" + id);
-  json record;
-  for (int i = 0; i < 500; ++i) {
-    auto polled = client.Get("/v1/plans/" + id);
-    ASSERT_TRUE(polled && polled->status == 200);
-    expect_schema(polled->body, "PlanRecord");
-    record = json::parse(polled->body);
-    if (record["status"] == "done" || record["status"] == "failed") break;
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
+  const json record = wait_finished(client, id);
+  expect_schema(record.dump(), "PlanRecord");
   ASSERT_EQ(record["status"], "done") << record.dump();
   EXPECT_EQ(plan_response_violation(body, record["result"]), "");
 }
@@ -177,14 +170,13 @@ TEST_F(Routes, MetricsAreNamedAndCount) {
     return std::all_of(needles.begin(), needles.end(),
                        [&](const auto& n) { return text.find(n) != std::string::npos; });
   };
-  for (int i = 0; i < 100 && !all_found(); ++i) {
+  eventually([&] {
     auto metrics = client.Get("/metrics");
-    ASSERT_TRUE(metrics);
-    ASSERT_EQ(metrics->status, 200);
+    if (!metrics || metrics->status != 200) return false;
     EXPECT_EQ(metrics->get_header_value("Content-Type").rfind("text/plain", 0), 0u);
     text = metrics->body;
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
+    return all_found();
+  });
   for (const auto& needle : needles)
     EXPECT_NE(text.find(needle), std::string::npos) << needle << "\n" << text;
   std::istringstream lines(text);

@@ -8,7 +8,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <condition_variable>
 #include <csignal>
+#include <mutex>
 #include <random>
 #include <set>
 #include <stdexcept>
@@ -46,8 +48,8 @@ ServerConfig test_config(const std::string& data_dir) {
   return resolve_defaults(config, "");
 }
 
-TestServer::TestServer(ServerConfig config) : config_(std::move(config)) {
-  plans_ = std::make_unique<PlanService>(config_, metrics_);
+TestServer::TestServer(ServerConfig config, api::Planner planner) : config_(std::move(config)) {
+  plans_ = std::make_unique<PlanService>(config_, metrics_, std::move(planner));
   http_ = std::make_unique<HttpService>(config_, *plans_, metrics_);
   port_ = http_->bind();
   if (port_ <= 0) throw std::runtime_error("test server cannot bind");
@@ -71,6 +73,64 @@ httplib::Client TestServer::client(int read_timeout_s) const {
   client.set_read_timeout(read_timeout_s, 0);
   client.set_connection_timeout(5, 0);
   return client;
+}
+
+struct HeldPlanner::Latch {
+  std::mutex mutex;
+  std::condition_variable changed;
+  int started = 0;
+  bool released = false;
+};
+
+HeldPlanner::HeldPlanner() : latch_(std::make_shared<Latch>()) {}
+
+api::Planner HeldPlanner::planner() const {
+  return [latch = latch_](const Problem& problem, const PlanOptions& options, const Deadline& deadline) {
+    std::unique_lock lock(latch->mutex);
+    ++latch->started;
+    latch->changed.notify_all();
+    // A cancellation sets a flag and signals nothing, so the wait wakes
+    // every millisecond to look at the deadline.
+    while (!latch->released) {
+      latch->changed.wait_for(lock, std::chrono::milliseconds(1));
+      if (!latch->released) deadline.check();
+    }
+    lock.unlock();
+    return gridsweep::plan(problem, options, deadline);
+  };
+}
+
+bool HeldPlanner::wait_started(int count, std::chrono::milliseconds limit) const {
+  std::unique_lock lock(latch_->mutex);
+  return latch_->changed.wait_for(lock, limit, [&] { return latch_->started >= count; });
+}
+
+void HeldPlanner::release() const {
+  std::lock_guard lock(latch_->mutex);
+  latch_->released = true;
+  latch_->changed.notify_all();
+}
+
+bool eventually(const std::function<bool()>& condition, std::chrono::milliseconds limit) {
+  const auto until = std::chrono::steady_clock::now() + limit;
+  while (!condition()) {
+    if (std::chrono::steady_clock::now() >= until) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return true;
+}
+
+json wait_finished(httplib::Client& client, const std::string& id, std::chrono::milliseconds limit) {
+  json record;
+  eventually(
+      [&] {
+        auto answer = client.Get("/v1/plans/" + id);
+        if (!answer || answer->status != 200) return false;
+        record = json::parse(answer->body);
+        return record["status"] == "done" || record["status"] == "failed";
+      },
+      limit);
+  return record;
 }
 
 std::string binary_path() {
@@ -131,27 +191,20 @@ httplib::Client ChildServer::client(int read_timeout_s) const {
 void ChildServer::signal(int number) { ::kill(pid_, number); }
 
 int ChildServer::wait_exit(std::chrono::milliseconds limit) {
-  const auto until = std::chrono::steady_clock::now() + limit;
-  while (std::chrono::steady_clock::now() < until) {
-    int status = 0;
-    if (::waitpid(pid_, &status, WNOHANG) == pid_) {
-      pid_ = -1;
-      if (WIFEXITED(status)) return WEXITSTATUS(status);
-      return 128 + WTERMSIG(status);
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-  return -1;
+  int status = 0;
+  if (!eventually([&] { return ::waitpid(pid_, &status, WNOHANG) == pid_; }, limit)) return -1;
+  pid_ = -1;
+  if (WIFEXITED(status)) return WEXITSTATUS(status);
+  return 128 + WTERMSIG(status);
 }
 
 bool ChildServer::wait_healthy(std::chrono::milliseconds limit) const {
-  const auto until = std::chrono::steady_clock::now() + limit;
-  while (std::chrono::steady_clock::now() < until) {
-    auto answer = client(2).Get("/readyz");
-    if (answer && answer->status == 200) return true;
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  }
-  return false;
+  return eventually(
+      [this] {
+        auto answer = client(2).Get("/readyz");
+        return answer && answer->status == 200;
+      },
+      limit);
 }
 
 std::string plan_body(const std::vector<std::string>& rows, const std::vector<std::pair<int, int>>& starts,

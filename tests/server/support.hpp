@@ -5,12 +5,14 @@
 
 #include <chrono>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include "api/run_request.hpp"
 #include "server/config.hpp"
 #include "server/http_server.hpp"
 #include "server/metrics.hpp"
@@ -32,7 +34,7 @@ class TempDir {
 /// The whole service in this process, on a free loopback port.
 class TestServer {
  public:
-  explicit TestServer(ServerConfig config);
+  explicit TestServer(ServerConfig config, api::Planner planner = gridsweep::plan);
   ~TestServer();
   int port() const { return port_; }
   httplib::Client client(int read_timeout_s = 60) const;
@@ -49,6 +51,34 @@ class TestServer {
   int port_ = -1;
   bool stopped_ = false;
 };
+
+/// A planner that holds every plan it is given until release(), so a test
+/// has a plan still running for as long as it needs one, whatever the
+/// machine's speed. A held plan stops as the real planner does when its
+/// deadline passes or it is cancelled (DeadlineExceeded); released plans
+/// run on the real planner. Copies share one latch.
+class HeldPlanner {
+ public:
+  HeldPlanner();
+  api::Planner planner() const;
+  /// True once `count` plans have reached the planner, false after `limit`.
+  bool wait_started(int count = 1, std::chrono::milliseconds limit = std::chrono::seconds(30)) const;
+  void release() const;
+
+ private:
+  struct Latch;
+  std::shared_ptr<Latch> latch_;
+};
+
+/// Asks `condition` every few milliseconds until it holds (true) or
+/// `limit` passes (false): for what the service does just after an answer.
+bool eventually(const std::function<bool()>& condition,
+                std::chrono::milliseconds limit = std::chrono::seconds(30));
+
+/// The record of plan `id` once it is done or failed; the last one seen
+/// when `limit` passes first.
+nlohmann::json wait_finished(httplib::Client& client, const std::string& id,
+                             std::chrono::milliseconds limit = std::chrono::seconds(30));
 
 /// Defaults for tests: loopback, a free port, small pools, quiet logs.
 ServerConfig test_config(const std::string& data_dir);
