@@ -83,9 +83,10 @@ stage_asan() {
 stage_tsan() {
   configure build-tsan -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS=-O1 -DGRIDSWEEP_SANITIZE=thread &&
     build_test_folders build-tsan server &&
-    # Two drain tests need a 300x300 plan to finish inside its 60 s deadline,
-    # which TSan's slowdown breaks (504); they run in the fast and asan stages.
-    run_ctest build-tsan -L '^server$' -E 'ReadinessFailsWhileDraining|SigtermDrainsInFlightWorkAndExitsZero'
+    # The child-process drain test needs a real 300x300 plan to finish inside
+    # its 60 s deadline, which TSan's slowdown breaks (504); it runs in the
+    # fast and asan stages.
+    run_ctest build-tsan -L '^server$' -E 'SigtermDrainsInFlightWorkAndExitsZero'
 }
 
 stage_fuzz() {
