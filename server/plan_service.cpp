@@ -250,9 +250,11 @@ PlanService::JobOutcome PlanService::execute(Job& job) {
       api::run_plan_request(job.request, Deadline(job.deadline_at, &job.cancelled), planner_);
   if (auto* planned = std::get_if<api::PlannedResponse>(&ran)) {
     json& result = planned->response;
-    outcome.summary = planned->summary.dump();
+    // to_compact_text replaces bad UTF-8 rather than throw, so a done plan
+    // always has its text.
+    outcome.summary = api::to_compact_text(planned->summary);
     result["id"] = job.id;
-    outcome.result = result.dump();
+    outcome.result = api::to_compact_text(result);
     outcome.outcome = PlanOutcome::kDone;
   } else {
     outcome = failed(job, std::get<api::PlanFailure>(std::move(ran)));
