@@ -5,12 +5,10 @@
 #include <ctime>
 #include <nlohmann/json.hpp>
 #include <random>
-#include <stdexcept>
 
 #include "api/json_text.hpp"
-#include "api/response.hpp"
+#include "api/stored_document.hpp"
 #include "core/deadline.hpp"
-#include "core/planner.hpp"
 
 namespace gridsweep::server {
 
@@ -65,24 +63,6 @@ std::string without_bom(std::string body) {
   return body;
 }
 
-std::string summary_of(const json& result) {
-  json summary = json::object();
-  for (const char* key : {"metrics", "algorithm"}) {
-    if (result.contains(key)) summary[key] = result[key];
-  }
-  if (result.contains("robots") && result["robots"].is_array()) {
-    json robots = json::array();
-    for (const auto& robot : result["robots"]) {
-      json brief = robot;
-      brief.erase("path");
-      brief.erase("waypoints");
-      robots.push_back(std::move(brief));
-    }
-    summary["robots"] = std::move(robots);
-  }
-  return summary.dump();
-}
-
 ServiceAnswer problem_answer(api::ErrorCode code, std::string detail, int retry_after_s = 0) {
   ServiceAnswer answer;
   answer.problem = api::make_problem(code, std::move(detail));
@@ -91,8 +71,14 @@ ServiceAnswer problem_answer(api::ErrorCode code, std::string detail, int retry_
   return answer;
 }
 
-std::string timestamp_or_null(std::int64_t ms) {
-  return ms == 0 ? "null" : json(format_timestamp(ms)).dump();
+json timestamp_or_null(std::int64_t ms) { return ms == 0 ? json(nullptr) : json(format_timestamp(ms)); }
+
+/// The members every stored plan's document starts with, in this order.
+nlohmann::ordered_json plan_fields(const StoredPlan& row) {
+  return {{"id", row.id},
+          {"status", to_string(row.status)},
+          {"submitted_at", timestamp_or_null(row.submitted_ms)},
+          {"finished_at", timestamp_or_null(row.finished_ms)}};
 }
 
 }  // namespace
@@ -111,8 +97,8 @@ std::string format_timestamp(std::int64_t epoch_ms) {
   return fmt::format("{}.{:03d}Z", text, static_cast<int>(epoch_ms % 1000));
 }
 
-PlanService::PlanService(const ServerConfig& config, Metrics& metrics)
-    : config_(config), metrics_(metrics), pool_(config.workers, config.queue) {
+PlanService::PlanService(const ServerConfig& config, Metrics& metrics, api::Planner planner)
+    : config_(config), metrics_(metrics), planner_(std::move(planner)), pool_(config.workers, config.queue) {
   metrics_.set_gauge_sources([this] { return pool_.queue_depth(); }, [this] { return pool_.busy(); },
                              pool_.workers());
 }
@@ -164,8 +150,10 @@ ServiceAnswer PlanService::plan_now(api::PlanRequest request, std::string body) 
   auto margin = std::chrono::milliseconds(job->request.timeout_ms) + std::chrono::seconds(2);
   if (finished.wait_for(margin) != std::future_status::ready) {
     job->cancel(CancelReason::kDeadline);
-    return problem_answer(api::ErrorCode::kDeadlineExceeded,
-                          fmt::format("planning took longer than {} ms", job->request.timeout_ms));
+    ServiceAnswer answer;
+    answer.problem = api::deadline_exceeded(job->request.timeout_ms);
+    answer.status = answer.problem->status();
+    return answer;
   }
   JobOutcome outcome = finished.get();
   if (outcome.problem) {
@@ -197,8 +185,10 @@ ServiceAnswer PlanService::plan_later(api::PlanRequest request, std::string body
   ServiceAnswer answer;
   answer.status = 202;
   answer.plan_id = job->id;
-  answer.body = fmt::format(R"({{"id":"{}","status":"queued","submitted_at":"{}"}})", job->id,
-                            format_timestamp(job->submitted_ms));
+  answer.body =
+      nlohmann::ordered_json{
+          {"id", job->id}, {"status", "queued"}, {"submitted_at", format_timestamp(job->submitted_ms)}}
+          .dump();
   return answer;
 }
 
@@ -256,38 +246,55 @@ PlanService::JobOutcome PlanService::execute(Job& job) {
     job.deadline_at = std::chrono::steady_clock::now() + std::chrono::milliseconds(job.request.timeout_ms);
   }
   const auto started = std::chrono::steady_clock::now();
-  try {
-    Deadline deadline(job.deadline_at, &job.cancelled);
-    deadline.check();
-    Plan plan = gridsweep::plan(job.request.problem, job.request.options, deadline);
-    json result = api::plan_to_json(job.request, plan);
-    outcome.summary = summary_of(result);
+  api::RunOutcome ran =
+      api::run_plan_request(job.request, Deadline(job.deadline_at, &job.cancelled), planner_);
+  if (auto* planned = std::get_if<api::PlannedResponse>(&ran)) {
+    json& result = planned->response;
+    // to_compact_text replaces bad UTF-8 rather than throw, so a done plan
+    // always has its text.
+    outcome.summary = api::to_compact_text(planned->summary);
     result["id"] = job.id;
-    outcome.result = result.dump();
+    outcome.result = api::to_compact_text(result);
     outcome.outcome = PlanOutcome::kDone;
-  } catch (const DeadlineExceeded&) {
-    CancelReason why = job.reason.load();
-    outcome.keep_for_restart = why == CancelReason::kShutdown && job.async;
-    outcome.outcome = why == CancelReason::kDeleted || why == CancelReason::kShutdown
-                          ? PlanOutcome::kCancelled
-                          : PlanOutcome::kDeadlineExceeded;
-    outcome.problem =
-        why == CancelReason::kShutdown
-            ? api::make_problem(api::ErrorCode::kNotReady, "the service is shutting down")
-            : api::make_problem(api::ErrorCode::kDeadlineExceeded,
-                                fmt::format("planning took longer than {} ms", job.request.timeout_ms));
-  } catch (const std::invalid_argument& e) {
-    // The planner's own refusal of a problem (unreachable cells) is the
-    // client's fault and its message names the cells.
-    outcome.outcome = PlanOutcome::kInvalid;
-    outcome.problem = api::make_problem(api::ErrorCode::kInvalidRequest, e.what());
-  } catch (const std::exception& e) {
-    spdlog::error("plan {} failed: {}", job.id, e.what());
-    outcome.outcome = PlanOutcome::kInternalError;
-    outcome.problem = api::make_problem(api::ErrorCode::kInternal, "the planner failed; the error is logged");
+  } else {
+    outcome = failed(job, std::get<api::PlanFailure>(std::move(ran)));
   }
   metrics_.observe_planning_seconds(
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
+  return outcome;
+}
+
+PlanService::JobOutcome PlanService::failed(const Job& job, api::PlanFailure failure) {
+  JobOutcome outcome;
+  const CancelReason why = job.reason.load();
+  switch (failure.problem.code) {
+    case api::ErrorCode::kDeadlineExceeded:
+      // A cancelled job stops as one whose deadline passed; the service
+      // knows why it was cancelled.
+      outcome.keep_for_restart = why == CancelReason::kShutdown && job.async;
+      outcome.outcome = why == CancelReason::kDeleted || why == CancelReason::kShutdown
+                            ? PlanOutcome::kCancelled
+                            : PlanOutcome::kDeadlineExceeded;
+      if (why == CancelReason::kShutdown)
+        failure.problem = api::make_problem(api::ErrorCode::kNotReady, "the service is shutting down");
+      break;
+    case api::ErrorCode::kInvalidRequest: outcome.outcome = PlanOutcome::kInvalid; break;
+    case api::ErrorCode::kMalformedJson:
+    case api::ErrorCode::kBadRequest:
+    case api::ErrorCode::kNotFound:
+    case api::ErrorCode::kConflict:
+    case api::ErrorCode::kMethodNotAllowed:
+    case api::ErrorCode::kLengthRequired:
+    case api::ErrorCode::kBodyTooLarge:
+    case api::ErrorCode::kUnsupportedMediaType:
+    case api::ErrorCode::kQueueFull:
+    case api::ErrorCode::kNotReady:
+    case api::ErrorCode::kInternal:
+      spdlog::error("plan {} failed: {}", job.id, failure.log_text);
+      outcome.outcome = PlanOutcome::kInternalError;
+      break;
+  }
+  outcome.problem = std::move(failure.problem);
   return outcome;
 }
 
@@ -316,13 +323,11 @@ ServiceAnswer PlanService::find(const std::string& id) {
     return problem_answer(api::ErrorCode::kNotFound, "no plan has the id '" + api::echo_ascii(id) + "'");
   ServiceAnswer answer;
   answer.plan_id = row->id;
-  answer.body =
-      fmt::format(R"({{"id":{},"status":"{}","submitted_at":{},"finished_at":{},"request":{})",
-                  json(row->id).dump(), to_string(row->status), timestamp_or_null(row->submitted_ms),
-                  timestamp_or_null(row->finished_ms), row->request);
-  if (row->status == PlanStatus::kDone) answer.body += ",\"result\":" + row->result;
-  if (row->status == PlanStatus::kFailed) answer.body += ",\"error\":" + row->error;
-  answer.body += "}";
+  const bool done = row->status == PlanStatus::kDone;
+  const bool failed = row->status == PlanStatus::kFailed;
+  answer.body = api::object_with_stored(
+      plan_fields(*row),
+      {{"request", row->request}, {"result", done ? row->result : ""}, {"error", failed ? row->error : ""}});
   return answer;
 }
 
@@ -354,21 +359,14 @@ ServiceAnswer PlanService::export_plan(const std::string& id, const api::ExportQ
 }
 
 ServiceAnswer PlanService::list(int limit) {
-  std::string body = "{\"plans\":[";
-  bool first = true;
+  std::vector<std::string> plans;
   for (const auto& row : store_->latest(limit)) {
-    if (!first) body += ",";
-    first = false;
-    body += fmt::format(R"({{"id":{},"status":"{}","submitted_at":{},"finished_at":{})", json(row.id).dump(),
-                        to_string(row.status), timestamp_or_null(row.submitted_ms),
-                        timestamp_or_null(row.finished_ms));
-    if (!row.summary.empty()) body += ",\"summary\":" + row.summary;
-    if (!row.error.empty()) body += ",\"error\":" + row.error;
-    body += "}";
+    plans.push_back(
+        api::object_with_stored(plan_fields(row), {{"summary", row.summary}, {"error", row.error}}));
   }
-  body += "]}";
   ServiceAnswer answer;
-  answer.body = std::move(body);
+  answer.body =
+      api::object_with_stored(nlohmann::ordered_json::object(), {{"plans", api::array_of_texts(plans)}});
   return answer;
 }
 
