@@ -49,12 +49,11 @@ export async function open_stored_plan(id) {
 
 // The list's summary shape is the server's to choose: look for a figure in
 // the places a summary of metrics plausibly keeps it.
-function pick_summary(item, key) {
-  const sources = [item.summary?.metrics, item.metrics, item.summary, item.result?.metrics, item];
-  for (const source of sources) {
-    if (source && typeof source === 'object' && typeof source[key] === 'number') return source[key];
-  }
-  return undefined;
+// A done plan's list entry carries `summary: {metrics, algorithm, robots}`
+// (api::plan_summary); other states carry none.
+function summary_figure(item, key) {
+  const value = item.summary?.metrics?.[key];
+  return typeof value === 'number' ? value : undefined;
 }
 
 export async function refresh_recent() {
@@ -89,11 +88,11 @@ export async function refresh_recent() {
       open_stored_plan(item.id);
     });
     const details = [item.status];
-    const llp = pick_summary(item, 'llp');
+    const llp = summary_figure(item, 'llp');
     if (llp !== undefined) details.push(`llp ${llp}`);
-    const ratio = pick_summary(item, 'llp_ratio');
+    const ratio = summary_figure(item, 'llp_ratio');
     if (typeof ratio === 'number') details.push(`llp/LB ${ratio.toFixed(3)}`);
-    const robots = pick_summary(item, 'robots');
+    const robots = summary_figure(item, 'robots');
     if (typeof robots === 'number') details.push(`${robots} robots`);
     const partitioner = item.summary?.algorithm?.partitioner;
     if (typeof partitioner === 'string') details.push(partitioner);
