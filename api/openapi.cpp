@@ -206,7 +206,9 @@ constexpr std::string_view kDocument = R"openapi({
           "makespan_m": {"type": "number"}, "lower_bound_m": {"type": "number"}, "area_m2": {"type": "number"},
           "refine_stopped_by": {"type": "string", "enum": ["converged", "iteration_budget", "time_limit", "deadline"],
                                 "description": "what ended the refinement; absent when refine is false"},
-          "refine_iterations_run": {"type": "integer", "description": "iterations the refinement spent; absent when refine is false"}
+          "refine_iterations_run": {"type": "integer", "description": "iterations the refinement spent; absent when refine is false"},
+          "first_partition": {"type": "string", "enum": ["rpep", "darp", "voronoi", "compact"],
+                              "description": "the partition the refinement started from: options.partitioner's, or on maps too large to search more than one start the compact split; absent when refine is false"}
         }
       },
       "Algorithm": {

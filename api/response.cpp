@@ -141,6 +141,8 @@ json metrics_json(const PlanRequest& request, const Plan& plan) {
   if (m.refine_stopped_by) {
     metrics["refine_stopped_by"] = refine_stop_name(*m.refine_stopped_by);
     metrics["refine_iterations_run"] = m.refine_iterations_run;
+    metrics["first_partition"] =
+        m.compact_first ? std::string("compact") : to_string(plan.options.partitioner);
   }
   return metrics;
 }

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <stdexcept>
@@ -34,6 +35,9 @@ class Deadline {
     if (passed()) throw DeadlineExceeded();
   }
   Clock::time_point at() const { return at_; }
+  /// The same cancellation with its time brought forward to `at` (kept
+  /// when it is sooner already).
+  Deadline sooner(Clock::time_point at) const { return Deadline(std::min(at, at_), cancelled_); }
 
  private:
   Clock::time_point at_ = Clock::time_point::max();

@@ -37,6 +37,9 @@ struct Metrics {
   /// What ended the refinement; none when options.refine is false.
   std::optional<RefineStop> refine_stopped_by;
   int refine_iterations_run = 0;  ///< iterations the refinement spent (RefineStats::iterations)
+  /// Whether the first plan was the compact split's rather than
+  /// options.partitioner's (refine_searches_partition).
+  bool compact_first = false;
 };
 
 struct Timings {

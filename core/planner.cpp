@@ -5,6 +5,7 @@
 
 #include "core/coverage/istc.hpp"
 #include "core/metrics.hpp"
+#include "core/partition/balanced_voronoi.hpp"
 #include "core/partition/darp.hpp"
 #include "core/partition/redistribute.hpp"
 #include "core/partition/rpep.hpp"
@@ -20,6 +21,14 @@ using Clock = std::chrono::steady_clock;
 
 double ms_since(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+/// The deadline halfway between now and `deadline` (itself when it never
+/// passes), keeping its cancellation.
+Deadline halfway(const Deadline& deadline) {
+  if (deadline.at() == Deadline::Clock::time_point::max()) return deadline;
+  const auto now = Deadline::Clock::now();
+  return deadline.sooner(now + (deadline.at() - now) / 2);
 }
 
 Partition make_partition(const Problem& problem, const PlanOptions& options, const Deadline& deadline) {
@@ -70,7 +79,13 @@ Plan plan(const Problem& requested, const PlanOptions& options, const Deadline& 
 
   Plan out;
   out.options = options;
-  out.partition = make_partition(problem, options, deadline);
+  // A refinement that will search its compact split alone (large maps)
+  // gets that split as its first plan, instead of a partition it would
+  // only keep as a fallback. The split is anytime: it may spend half the
+  // time left, so that paths and a search still fit before the deadline.
+  const bool compact_first = options.refine && !refine_searches_partition(problem, options);
+  out.partition = compact_first ? partition_balanced_voronoi(problem, halfway(deadline))
+                                : make_partition(problem, options, deadline);
   out.timings.partition_ms = ms_since(t0);
 
   const auto t1 = Clock::now();
@@ -80,11 +95,13 @@ Plan plan(const Problem& requested, const PlanOptions& options, const Deadline& 
   RefineStats refined;
   if (options.refine) {
     const auto t2 = Clock::now();
-    out = refine(problem, out, options, deadline, &refined);
+    out = refine(problem, out, options, deadline, &refined,
+                 compact_first ? GivenPartition::kCompact : GivenPartition::kPartitioner);
     out.timings.refine_ms = ms_since(t2);
   }
 
   compute_metrics(problem, out);
+  out.metrics.compact_first = compact_first;
   if (options.refine) {
     out.metrics.refine_stopped_by = refined.stopped_by;
     out.metrics.refine_iterations_run = refined.iterations;

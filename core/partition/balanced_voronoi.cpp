@@ -43,8 +43,10 @@ class BalancedVoronoi {
     for (double t : target_) mean_target += t / robots_;
     double step = kFirstStep * std::sqrt(std::max(mean_target, 1.0));
     int stale = 0;
+    // Every round's split is valid, so the deadline ends the tuning with
+    // the best one so far rather than with no split.
     for (int round = 0; round < kRounds && best_error > 0.0 && step > kSmallestStep; ++round) {
-      deadline_.check();
+      if (deadline_.passed()) break;
       for (int r = 0; r < robots_; ++r) {
         const double excess = sizes_[static_cast<std::size_t>(r)] - target_[static_cast<std::size_t>(r)];
         if (std::abs(excess) > 1.0) weight_[static_cast<std::size_t>(r)] += excess > 0.0 ? step : -step;

@@ -18,7 +18,9 @@ namespace gridsweep {
 /// room at once), which the chains mend. Cells no start reaches are left
 /// kNoOwner. Each of the weights' 200 rounds is one pass over the map,
 /// whatever the number of robots.
-/// Throws DeadlineExceeded when the deadline passes (checked every round).
+/// Anytime: when the deadline passes (checked every round and every chain)
+/// it returns the best split so far; it throws DeadlineExceeded only when
+/// the deadline has passed before the plain split is made.
 Partition partition_balanced_voronoi(const Problem& problem, const Deadline& deadline);
 
 }  // namespace gridsweep

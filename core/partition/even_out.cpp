@@ -54,7 +54,7 @@ class EvenOut {
     std::vector<bool> stuck(static_cast<std::size_t>(robots_), false);
     bool moved_since_retry = false;
     for (chains_ = 0; chains_ < kChainsPerRobot * robots_; ++chains_) {
-      deadline.check();
+      if (deadline.passed()) return;
       const int donor = largest_excess(stuck);
       if (donor == kNoOwner) {
         // Every donor is stuck, maybe only on pairs blocked a while ago:

@@ -21,7 +21,8 @@ namespace gridsweep {
 /// at a time, which keeps shapes compact. Ends when no sub-area is more than
 /// one cell over its target, when no chain can move a cell, or after a cap
 /// of chains proportional to the robots. Cells of kNoOwner stay so.
-/// Throws DeadlineExceeded when the deadline passes (checked every chain).
+/// Every chain leaves a valid partition, so when the deadline passes
+/// (checked every chain) it stops there and does not throw.
 /// Each robot's fair share of cells: the cells of the connected part of the
 /// partition's owned cells that its start is in, shared out among the robots
 /// starting there in proportion to their weights (one per robot, > 0).

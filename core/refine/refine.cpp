@@ -29,7 +29,7 @@ SearchMode searching(int parity, int cap) {
 
 /// The searches of the starts, then of the best start: its state, once
 /// searched, is the one the finishing passes take.
-Start& search_starts(SearchContext& ctx, std::array<Start, 4>& starts) {
+Start& search_starts(SearchContext& ctx, std::array<Start, 4>& starts, GivenPartition partition) {
   const refine_detail::BudgetShares& shares = ctx.budget.shares();
   Start& given = starts[0];
   Start& squared = starts[1];
@@ -49,7 +49,9 @@ Start& search_starts(SearchContext& ctx, std::array<Start, 4>& starts) {
     refine_detail::square_up(ctx, squared.state, squared.parity);
     search(ctx, squared.state, searching(squared.parity, ctx.budget.cap_after(shares.per_start)));
   }
-  if (ctx.budget.affords(ctx.robots()) && refine_detail::compact_owners(ctx, compact.state.owner)) {
+  const bool compact_given = partition == GivenPartition::kCompact;
+  if (ctx.budget.affords(ctx.robots()) &&
+      (compact_given || refine_detail::compact_owners(ctx, compact.state.owner))) {
     // Squaring the compact split up re-attaches the cells it cuts off,
     // which on maps of narrow passages hands whole rooms over; a search on
     // whole blocks wins that back only on a roomy budget, so the split is
@@ -98,8 +100,13 @@ RefineStop stop_of(const refine_detail::Budget& budget, bool search_cut) {
 // on small maps only, the plan as given. The finishing
 // passes keep a share of their own (BudgetShares), so a search that uses
 // all it may use is still followed by them.
+bool refine_searches_partition(const Problem& problem, const PlanOptions& options) {
+  const refine_detail::Budget budget(problem, options, Deadline{});
+  return budget.shares().roomy || budget.shares().ample;
+}
+
 Plan refine(const Problem& problem, const Plan& plan, const PlanOptions& options, const Deadline& deadline,
-            RefineStats* stats) {
+            RefineStats* stats, GivenPartition given) {
   SearchContext ctx{.problem = problem,
                     .budget = refine_detail::Budget(problem, options, deadline),
                     .planner = refine_detail::AreaPlanner(problem, options),
@@ -118,7 +125,7 @@ Plan refine(const Problem& problem, const Plan& plan, const PlanOptions& options
     std::array<Start, 4> starts{
         Start{.state = initial, .parity = kSingleCells}, Start{.state = initial, .parity = parity},
         Start{.state = initial, .parity = parity}, Start{.state = initial, .parity = kSingleCells}};
-    refine_detail::SearchState& best = search_starts(ctx, starts).state;
+    refine_detail::SearchState& best = search_starts(ctx, starts, given).state;
     search_cut = ctx.budget.iterations() >= ctx.budget.shares().searches;
     refine_detail::finish(ctx, best);
     // The objective cannot rise (no pass keeps a worse path); the check

@@ -23,6 +23,20 @@ struct RefineStats {
   }
 };
 
+/// What the partition of the plan handed to refine() is.
+enum class GivenPartition {
+  kPartitioner,  ///< options.partitioner's
+  kCompact,      ///< the compact split (partition_balanced_voronoi)
+};
+
+/// Whether refine() searches from the partition it is given (as given or
+/// squared up) for this problem and options. When not (budgets too small
+/// for more than one start: large maps), it searches its own compact split
+/// alone, and the given plan serves only as the answer should nothing
+/// better be found: the caller may then hand it the compact split's plan
+/// (GivenPartition::kCompact) instead of making options.partitioner's.
+bool refine_searches_partition(const Problem& problem, const PlanOptions& options);
+
 /// The refinement stage after partition + path planning (issue 7). It
 /// re-plans each sub-area with the best of several path planners, then
 /// moves boundary cells from robots that finish later to adjacent robots
@@ -39,6 +53,6 @@ struct RefineStats {
 /// best plan found so far; an already passed deadline returns `plan` as is.
 /// Returns partition and paths; the caller recomputes the metrics.
 Plan refine(const Problem& problem, const Plan& plan, const PlanOptions& options, const Deadline& deadline,
-            RefineStats* stats = nullptr);
+            RefineStats* stats = nullptr, GivenPartition given = GivenPartition::kPartitioner);
 
 }  // namespace gridsweep

@@ -148,17 +148,16 @@ void even_by_time(SearchContext& ctx, SearchState& s) {
       rates.push_back(static_cast<double>(s.cells[i].size()) / std::max(1.0, s.cost[i].time));
     }
     Partition partition{s.owner};
-    try {
-      even_out(ctx.problem, partition, fair_shares(ctx.problem, partition, rates), ctx.budget.deadline());
-    } catch (const DeadlineExceeded&) {
-      ctx.budget.note_time_stop();
-      return;
-    }
+    even_out(ctx.problem, partition, fair_shares(ctx.problem, partition, rates), ctx.budget.deadline());
+    if (ctx.budget.time_up()) return;
     SearchState evened = s;
     evened.owner = std::move(partition.owner);
     plan_owned(ctx, evened, kSingleCells);
     if (!evened.beats(s)) return;
+    // Another round helps only when the robot finishing last changed.
+    const bool sooner = evened.objective() < s.objective() - kEps;
     s = std::move(evened);
+    if (!sooner) return;
   }
 }
 

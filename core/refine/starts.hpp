@@ -32,8 +32,9 @@ void plan_owned(SearchContext& ctx, SearchState& s, int parity);
 /// robot whose path takes t for n cells gets a share in proportion to
 /// n / t, so that at those rates all would finish together. Sub-areas whose
 /// paths revisit much (1-wide aisles, dead ends) shrink at once, where the
-/// search would move a few cells a step. Kept while it lowers the
-/// objective, for a few rounds of an iteration a robot each.
+/// search would move a few cells a step. A round is kept when it beats the
+/// state it started from, and followed by another (at most eight, each an
+/// iteration a robot) only when it lowered the objective.
 void even_by_time(SearchContext& ctx, SearchState& s);
 
 /// The compact start's owners: a weighted Voronoi split into sub-areas of

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <vector>
 
 #include "core/partition/voronoi.hpp"
@@ -109,6 +110,23 @@ TEST(EvenOut, SharesFollowTheMapsConnectedParts) {
   EXPECT_DOUBLE_EQ(shares[0], 3.0);
   EXPECT_DOUBLE_EQ(shares[1], 3.0);
   EXPECT_DOUBLE_EQ(shares[2], 24.0);
+}
+
+// Every chain leaves a valid partition, so a passed deadline stops it with
+// the partition as it stands instead of throwing.
+TEST(EvenOut, APassedDeadlineLeavesThePartitionAsItIs) {
+  const Problem problem = drawn_problem(R"(
+0..............
+...............
+1..............
+...............
+..............2
+)");
+  Partition partition = partition_voronoi(problem, {});
+  const Partition before = partition;
+  const Deadline passed(Deadline::Clock::now() - std::chrono::seconds(1));
+  even_out(problem, partition, fair_shares(problem, partition), passed);
+  EXPECT_EQ(partition.owner, before.owner);
 }
 
 TEST(EvenOut, OneRobotIsLeftAlone) {

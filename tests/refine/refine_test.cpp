@@ -182,6 +182,26 @@ TEST(RefineBudget, ThePlansMetricsSayWhatEndedTheRefinement) {
   EXPECT_FALSE(plan(problem, unrefined()).metrics.refine_stopped_by.has_value());
 }
 
+// A budget too small to search more than one start makes the compact split
+// the first plan (no partitioner run whose plan would only be a fallback);
+// the plan keeps every invariant. An ample budget keeps the partitioner's.
+TEST(RefineStarts, ASmallBudgetStartsFromTheCompactSplit) {
+  const int maps = testing_support::property_map_count(40);
+  for (int seed = 1; seed <= maps; ++seed) {
+    const Problem problem = generated(static_cast<std::uint64_t>(seed));
+    PlanOptions tight;
+    tight.refine_iterations = 2 * problem.robot_count();
+    ASSERT_FALSE(refine_searches_partition(problem, tight));
+    const Plan planned = plan(problem, tight);
+    expect_valid(problem, planned, "seed " + std::to_string(seed));
+    EXPECT_TRUE(planned.metrics.compact_first) << "seed " << seed;
+  }
+  const Problem small = generated(7);
+  ASSERT_TRUE(refine_searches_partition(small, PlanOptions{}));
+  EXPECT_FALSE(plan(small, PlanOptions{}).metrics.compact_first);
+  EXPECT_FALSE(plan(small, unrefined()).metrics.compact_first);
+}
+
 TEST(RefineDeterminism, SameSeedAndIterationBudgetGiveTheSamePlan) {
   for (std::uint64_t seed : {3U, 11U, 42U, 77U}) {
     const Problem problem = generated(seed);
