@@ -23,12 +23,12 @@ double ms_since(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
 
-/// The deadline halfway between now and `deadline` (itself when it never
-/// passes), keeping its cancellation.
-Deadline halfway(const Deadline& deadline) {
+/// The deadline a third of the way from now to `deadline` (itself when it
+/// never passes), keeping its cancellation.
+Deadline a_third_of(const Deadline& deadline) {
   if (deadline.at() == Deadline::Clock::time_point::max()) return deadline;
   const auto now = Deadline::Clock::now();
-  return deadline.sooner(now + (deadline.at() - now) / 2);
+  return deadline.sooner(now + (deadline.at() - now) / 3);
 }
 
 Partition make_partition(const Problem& problem, const PlanOptions& options, const Deadline& deadline) {
@@ -81,15 +81,19 @@ Plan plan(const Problem& requested, const PlanOptions& options, const Deadline& 
   out.options = options;
   // A refinement that will search its compact split alone (large maps)
   // gets that split as its first plan, instead of a partition it would
-  // only keep as a fallback. The split is anytime: it may spend half the
-  // time left, so that paths and a search still fit before the deadline.
+  // only keep as a fallback. The split is anytime: it may spend a third of
+  // the time left, so that its paths and a search still fit before the
+  // deadline.
   const bool compact_first = options.refine && !refine_searches_partition(problem, options);
-  out.partition = compact_first ? partition_balanced_voronoi(problem, halfway(deadline))
+  out.partition = compact_first ? partition_balanced_voronoi(problem, a_third_of(deadline))
                                 : make_partition(problem, options, deadline);
   out.timings.partition_ms = ms_since(t0);
 
+  // The compact split's paths are the refinement's to plan (its planners
+  // cut each sub-area out of the map); a path stage over the whole map for
+  // each robot would only be planned again.
   const auto t1 = Clock::now();
-  out.paths = plan_paths(problem, out.partition, options, deadline);
+  if (!compact_first) out.paths = plan_paths(problem, out.partition, options, deadline);
   out.timings.path_ms = ms_since(t1);
 
   RefineStats refined;

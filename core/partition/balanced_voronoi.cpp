@@ -13,6 +13,12 @@ namespace gridsweep {
 namespace {
 
 constexpr int kRounds = 200;
+/// Cells the rounds may settle in all, so that on the largest maps the
+/// weights' tuning (one pass over the map a round) leaves time for the
+/// chains that even sizes out, which do the rest; never fewer rounds than
+/// kFewestRounds.
+constexpr double kRoundCells = 2.0e8;
+constexpr int kFewestRounds = 20;
 /// The first step, as a share of the distance across a sub-area of the
 /// mean size, and the smallest, below which the weights have settled.
 constexpr double kFirstStep = 0.1;
@@ -45,7 +51,9 @@ class BalancedVoronoi {
     int stale = 0;
     // Every round's split is valid, so the deadline ends the tuning with
     // the best one so far rather than with no split.
-    for (int round = 0; round < kRounds && best_error > 0.0 && step > kSmallestStep; ++round) {
+    const int rounds =
+        std::clamp(static_cast<int>(kRoundCells / std::max(1, grid_.free_count())), kFewestRounds, kRounds);
+    for (int round = 0; round < rounds && best_error > 0.0 && step > kSmallestStep; ++round) {
       if (deadline_.passed()) break;
       for (int r = 0; r < robots_; ++r) {
         const double excess = sizes_[static_cast<std::size_t>(r)] - target_[static_cast<std::size_t>(r)];

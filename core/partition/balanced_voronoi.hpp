@@ -16,7 +16,8 @@ namespace gridsweep {
 /// sizes far apart on maps of rooms (a weight moves a boundary a whole
 /// diagonal of cells at a time, and a doorway lets a sub-area spill into a
 /// room at once), which the chains mend. Cells no start reaches are left
-/// kNoOwner. Each of the weights' 200 rounds is one pass over the map,
+/// kNoOwner. Each of the weights' rounds (200, fewer on maps of over a
+/// million cells) is one pass over the map,
 /// whatever the number of robots.
 /// Anytime: when the deadline passes (checked every round and every chain)
 /// it returns the best split so far; it throws DeadlineExceeded only when

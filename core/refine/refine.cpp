@@ -49,9 +49,11 @@ Start& search_starts(SearchContext& ctx, std::array<Start, 4>& starts, GivenPart
     refine_detail::square_up(ctx, squared.state, squared.parity);
     search(ctx, squared.state, searching(squared.parity, ctx.budget.cap_after(shares.per_start)));
   }
+  // A compact split handed over comes with its paths planned (state_of).
   const bool compact_given = partition == GivenPartition::kCompact;
-  if (ctx.budget.affords(ctx.robots()) &&
-      (compact_given || refine_detail::compact_owners(ctx, compact.state.owner))) {
+  const bool compact_made = !compact_given && ctx.budget.affords(ctx.robots()) &&
+                            refine_detail::compact_owners(ctx, compact.state.owner);
+  if (compact_given || compact_made) {
     // Squaring the compact split up re-attaches the cells it cuts off,
     // which on maps of narrow passages hands whole rooms over; a search on
     // whole blocks wins that back only on a roomy budget, so the split is
@@ -62,7 +64,7 @@ Start& search_starts(SearchContext& ctx, std::array<Start, 4>& starts, GivenPart
       search(ctx, compact_squared.state,
              searching(compact_squared.parity, ctx.budget.cap_after(shares.per_start)));
     }
-    refine_detail::plan_owned(ctx, compact.state, compact.parity);
+    if (compact_made) refine_detail::plan_owned(ctx, compact.state, compact.parity);
     refine_detail::even_by_time(ctx, compact.state);
     const int cap = shares.roomy ? ctx.budget.cap_after(shares.per_start) : shares.searches;
     search(ctx, compact.state, searching(compact.parity, cap));
@@ -119,6 +121,7 @@ Plan refine(const Problem& problem, const Plan& plan, const PlanOptions& options
   done.start_objective = initial.objective();
   done.end_objective = done.start_objective;
   Plan out = plan;
+  out.paths = initial.paths;
   bool search_cut = false;  ///< whether the best start's search used its whole share
   if (!ctx.budget.over()) {
     const int parity = refine_detail::best_block_parity(problem.grid());

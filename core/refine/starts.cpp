@@ -89,11 +89,18 @@ void reconnect(const Problem& problem, SearchState& s) {
 
 }  // namespace
 
-SearchState state_of(const SearchContext& ctx, const Plan& plan) {
+SearchState state_of(SearchContext& ctx, const Plan& plan) {
   SearchState s;
   s.owner = plan.partition.owner;
-  s.paths = plan.paths;
   s.cells.resize(static_cast<std::size_t>(ctx.robots()));
+  if (plan.paths.empty()) {
+    s.paths.resize(static_cast<std::size_t>(ctx.robots()));
+    s.cost.resize(static_cast<std::size_t>(ctx.robots()));
+    s.variant.resize(static_cast<std::size_t>(ctx.robots()));
+    plan_owned(ctx, s, kSingleCells, Spend::kNothing);
+    return s;
+  }
+  s.paths = plan.paths;
   list_cells(s, ctx.grid().size());
   for (int r = 0; r < ctx.robots(); ++r)
     s.cost.push_back(ctx.planner.cost_for(r, s.paths[static_cast<std::size_t>(r)]));
@@ -125,14 +132,14 @@ void square_up(SearchContext& ctx, SearchState& s, int parity) {
   plan_owned(ctx, s, parity);
 }
 
-void plan_owned(SearchContext& ctx, SearchState& s, int parity) {
+void plan_owned(SearchContext& ctx, SearchState& s, int parity, Spend spend) {
   list_cells(s, ctx.grid().size());
   const PathEffort effort{
       .variant = {.parity = parity, .rows_first = PathVariant::kEither, .kind = PathVariant::Kind::kAny},
       .walks = true};
   for (int r = 0; r < ctx.robots(); ++r) {
     const auto i = static_cast<std::size_t>(r);
-    ctx.budget.spend();
+    if (spend == Spend::kIterations) ctx.budget.spend();
     PlanMemo::Answer planned = ctx.planner.planned(r, s.cells[i], effort);
     s.paths[i] = std::move(planned.path);
     s.variant[i] = planned.chosen;

@@ -15,8 +15,11 @@ struct Start {
   int parity = kSingleCells;
 };
 
-/// The plan as the refinement gets it, as a search state.
-SearchState state_of(const SearchContext& ctx, const Plan& plan);
+/// The plan as the refinement gets it, as a search state; a plan without
+/// paths (a partition alone) gets them planned whatever the budget, since
+/// a plan needs them; they stand for the path stage's, so they spend no
+/// iterations.
+SearchState state_of(SearchContext& ctx, const Plan& plan);
 
 /// Squares s up: every block of `parity` goes wholly to one robot (the one
 /// holding a start in it, else the one holding most of it), cells cut off
@@ -24,9 +27,16 @@ SearchState state_of(const SearchContext& ctx, const Plan& plan);
 /// is planned again, an iteration each.
 void square_up(SearchContext& ctx, SearchState& s, int parity);
 
+/// Whether planning spends iterations of the budget.
+enum class Spend {
+  kIterations,  ///< one a path: the refinement's own work
+  kNothing,     ///< the paths a plan needs, in place of the path stage's
+};
+
 /// Lists s's cells from s.owner and plans every path afresh with blocks
-/// of `parity` (kSingleCells for none), an iteration each.
-void plan_owned(SearchContext& ctx, SearchState& s, int parity);
+/// of `parity` (kSingleCells for none), an iteration each unless `spend`
+/// says kNothing.
+void plan_owned(SearchContext& ctx, SearchState& s, int parity, Spend spend = Spend::kIterations);
 
 /// Shares the cells out again at the rate each robot covers its own: a
 /// robot whose path takes t for n cells gets a share in proportion to
