@@ -178,7 +178,9 @@ constexpr std::string_view kDocument = R"openapi({
           "options": {"type": "object", "properties": {
             "partitioner": {"type": "string", "enum": ["rpep", "darp", "voronoi"]},
             "k1": {"type": "number"}, "k2": {"type": "number"}, "supplemental_paths": {"type": "integer"},
-            "seed": {"type": "integer"}, "timeout_ms": {"type": "integer"}, "unreachable": {"type": "string", "enum": ["reject", "ignore"]}}}
+            "seed": {"type": "integer"}, "timeout_ms": {"type": "integer"}, "unreachable": {"type": "string", "enum": ["reject", "ignore"]},
+            "threads": {"type": "integer", "minimum": 1, "maximum": 64, "default": 1,
+                        "description": "threads the refinement may use; the plan is the same whatever the count"}}}
         }
       },
       "RobotPlan": {

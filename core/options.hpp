@@ -11,6 +11,10 @@ enum class UnreachablePolicy { kReject, kIgnore };
 std::string_view to_string(PartitionerKind kind);
 std::string_view to_string(UnreachablePolicy policy);
 
+/// The most threads a plan may ask for: more than any machine the service
+/// runs on has cores, so a larger count is a mistake, not a wish.
+inline constexpr int kMaxThreads = 64;
+
 /// Parameters of DARP (Kapoutsis et al., 2017), with its published defaults.
 struct DarpParams {
   int max_iter = 10000;
@@ -41,6 +45,10 @@ struct PlanOptions {
   /// has already passed is the zero budget: the RPEP + ISTC plan as it is.
   int time_limit_ms = 0;
   double turn_cost = 0.0;  ///< cells a turn costs in the refined objective
+  /// Threads the refinement may use, the calling one among them, for work
+  /// whose pieces are independent (every robot's path planned afresh). The
+  /// plan is the same whatever the count.
+  int threads = 1;
 };
 
 }  // namespace gridsweep

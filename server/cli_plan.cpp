@@ -1,11 +1,13 @@
 #include "server/cli_plan.hpp"
 
 #include <cerrno>
+#include <charconv>
 #include <cstring>
 #include <fstream>
 #include <iostream>
 #include <optional>
 #include <sstream>
+#include <string>
 #include <variant>
 
 #include <nlohmann/json.hpp>
@@ -22,7 +24,7 @@ namespace gridsweep::server {
 namespace {
 
 constexpr std::string_view kUsage =
-    "usage: gridsweep plan FILE|- [--pretty] [--format FORMAT] [--max-nodes N]\n"
+    "usage: gridsweep plan FILE|- [--pretty] [--format FORMAT] [--max-nodes N] [--threads N]\n"
     "\n"
     "Plans the request in FILE (- reads standard input) and prints the response\n"
     "JSON on standard output; --pretty indents it (a path one cell a line).\n"
@@ -34,6 +36,8 @@ constexpr std::string_view kUsage =
     "--format csv         robot,seq,x,y: one row a waypoint\n"
     "--max-nodes N        vda5050 only: release the first N nodes of each order\n"
     "                     (the base) and send the rest as its horizon\n"
+    "--threads N          threads the refinement may use (1 to 64), in place of\n"
+    "                     options.threads; the plan is the same whatever N\n"
     "\n"
     "exit status:\n"
     "  0  planned; the response is on standard output\n"
@@ -46,6 +50,7 @@ struct PlanArgs {
   std::string file;
   bool pretty = false;
   std::optional<api::ExportQuery> export_query;  ///< unset for --format json
+  std::optional<int> threads;                    ///< --threads, over options.threads
 };
 
 constexpr std::string_view kFormats = "json, vda5050, nav_path, geojson, csv";
@@ -74,6 +79,19 @@ bool read_export_flags(const std::optional<std::string>& format, const std::opti
   return true;
 }
 
+// --threads N: an integer from 1 to kMaxThreads.
+bool read_threads_flag(const std::string& value, PlanArgs& out, std::ostream& err) {
+  int n = 0;
+  const char* end = value.data() + value.size();
+  const auto [stop, error] = std::from_chars(value.data(), end, n);
+  if (error != std::errc() || stop != end || n < 1 || n > kMaxThreads) {
+    return usage_error(
+        err, "--threads must be an integer in [1, " + std::to_string(kMaxThreads) + "], got '" + value + "'");
+  }
+  out.threads = n;
+  return true;
+}
+
 std::optional<PlanArgs> parse_args(const std::vector<std::string>& args, std::ostream& err) {
   PlanArgs out;
   bool have_file = false;
@@ -83,12 +101,17 @@ std::optional<PlanArgs> parse_args(const std::vector<std::string>& args, std::os
     const std::string& arg = args[i];
     if (arg == "--pretty") {
       out.pretty = true;
-    } else if (arg == "--format" || arg == "--max-nodes") {
+    } else if (arg == "--format" || arg == "--max-nodes" || arg == "--threads") {
       if (i + 1 == args.size()) {
         usage_error(err, arg + " needs a value");
         return std::nullopt;
       }
-      (arg == "--format" ? format : max_nodes) = args[++i];
+      const std::string& value = args[++i];
+      if (arg == "--threads") {
+        if (!read_threads_flag(value, out, err)) return std::nullopt;
+      } else {
+        (arg == "--format" ? format : max_nodes) = value;
+      }
     } else if (arg != "-" && arg.starts_with("-")) {
       err << "gridsweep plan: unknown option " << arg << "\n" << kUsage;
       return std::nullopt;
@@ -193,7 +216,8 @@ int run_plan(const std::vector<std::string>& args, std::istream& in, std::ostrea
     api::ParseResult parsed = api::parse_plan_request(std::string_view(*body), api::RequestLimits{});
     if (const auto* problem = std::get_if<api::ProblemDetails>(&parsed))
       return report(*problem, plan_args->pretty, err);
-    const auto& request = std::get<api::PlanRequest>(parsed);
+    auto& request = std::get<api::PlanRequest>(parsed);
+    if (plan_args->threads) request.options.threads = *plan_args->threads;
     const Deadline deadline = Deadline::after(std::chrono::milliseconds(request.timeout_ms));
     const Plan plan = gridsweep::plan(request.problem, request.options, deadline);
     const int status = print_result(api::plan_to_json(request, plan), *plan_args, out, err);

@@ -92,6 +92,12 @@ void read_turn_cost(const json& v, const std::string& path, const RequestLimits&
   if (auto c = number_in(v, 0.0, kMaxTurnCost, path, errors)) out.plan.turn_cost = *c;
 }
 
+void read_threads(const json& v, const std::string& path, const RequestLimits&, ParsedOptions& out,
+                  Errors& errors) {
+  if (auto n = integer_in(v, 1, kMaxThreads, path, " (threads the refinement may use)", errors))
+    out.plan.threads = static_cast<int>(*n);
+}
+
 void read_max_iter(const json& v, const std::string& path, const RequestLimits&, DarpParams& out,
                    Errors& errors) {
   if (auto n = integer_in(v, 1, kMaxDarpIterations, path, "", errors)) out.max_iter = static_cast<int>(*n);
@@ -122,7 +128,7 @@ void read_darp(const json& v, const std::string& path, const RequestLimits& limi
   read_fields(v, path, "options.darp", kDarpFields, limits, out.plan.darp, errors);
 }
 
-constexpr std::array<FieldReader<ParsedOptions>, 12> kOptionFields{{
+constexpr std::array<FieldReader<ParsedOptions>, 13> kOptionFields{{
     {"partitioner", read_partitioner},
     {"k1", read_k1},
     {"k2", read_k2},
@@ -134,6 +140,7 @@ constexpr std::array<FieldReader<ParsedOptions>, 12> kOptionFields{{
     {"time_limit_ms", read_time_limit_ms},
     {"refine_iterations", read_refine_iterations},
     {"turn_cost", read_turn_cost},
+    {"threads", read_threads},
     {"darp", read_darp},
 }};
 

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "core/coverage/coverage_path.hpp"
+#include "core/deadline.hpp"
 #include "core/options.hpp"
 #include "core/problem.hpp"
 #include "core/refine/area_path.hpp"
@@ -11,6 +12,17 @@
 #include "core/refine/plan_memo.hpp"
 
 namespace gridsweep::refine_detail {
+
+/// One path request of a batch: robot `robot`'s `cells` at `effort`.
+struct PathAsk {
+  int robot = 0;
+  const std::vector<int>& cells;
+  PathEffort effort;
+};
+
+/// The asks for the first `count` robots' `cells`, all at `effort`.
+std::vector<PathAsk> asks_for_first(const std::vector<std::vector<int>>& cells, int count,
+                                    const PathEffort& effort);
 
 /// Plans robots' sub-area paths for one refine call: plan_area_path at the
 /// request's turn cost and the robot's speed, answered from the memo when
@@ -30,6 +42,14 @@ class AreaPlanner {
   /// when they answer it.
   PlanMemo::Answer planned(int r, const std::vector<int>& cells, const PathEffort& effort);
 
+  /// planned() for each ask in order, those the memo cannot answer planned
+  /// on up to options.threads threads; the memo ends as planned() one
+  /// ask after the other would leave it, so the answers and what is
+  /// kept do not depend on the thread count. Like a loop that checks
+  /// `until` before each ask, no ask is started once it has passed: the
+  /// answers are those of the asks done, from the first.
+  std::vector<PlanMemo::Answer> planned_all(const std::vector<PathAsk>& asks, const Deadline& until);
+
   /// The path a move gives robot r: planned the one way `variant` that won
   /// for r before, which keeps a move's price at two cycle merges; or, when
   /// polish_kicks is not kNoPolish, repaired from `before` (r's path until
@@ -43,6 +63,9 @@ class AreaPlanner {
   /// plan_area_path for robot r planned afresh (the memo keeps answers
   /// only), its candidates kept for weighed_for.
   AreaPath weigh(int r, const std::vector<int>& cells, const PathEffort& effort);
+  /// weigh() for each ask in order, on up to options.threads threads,
+  /// stopping at `until` as planned_all does.
+  std::vector<PlanMemo::Answer> weigh_all(const std::vector<PathAsk>& asks, const Deadline& until);
   /// The candidates weighed for robot r, when they are those
   /// plan_area_path would weigh for `cells` at `effort` (every variant, the
   /// same walks); null otherwise.
@@ -52,7 +75,16 @@ class AreaPlanner {
   CoveragePath rebuilt(int r, const std::vector<int>& cells, const PathChoice& choice) const;
 
  private:
-  AreaPathQuery query(int r, const std::vector<int>& cells, const PathEffort& effort, bool keep_weighed);
+  AreaPathQuery query(int r, const std::vector<int>& cells, const PathEffort& effort, bool keep_weighed,
+                      DistanceCache* tables) const;
+  /// plan_area_path for robot r, from the weighed candidates when they
+  /// answer it; the memo aside.
+  PlanMemo::Answer plan_afresh(int r, const std::vector<int>& cells, const PathEffort& effort,
+                               DistanceCache* tables) const;
+  /// Whether a batch may plan its asks on several threads: none is
+  /// polished, as a polish keeps the distance tables that only the calling
+  /// thread may touch.
+  bool parallel(const std::vector<PathAsk>& asks) const;
 
   const Problem& problem_;
   const PlanOptions& options_;

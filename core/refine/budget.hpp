@@ -1,5 +1,6 @@
 #pragma once
 
+#include <algorithm>
 #include <limits>
 
 #include "core/deadline.hpp"
@@ -47,6 +48,10 @@ class Budget {
   bool over(int cap = kNoCap);
   /// Whether n more iterations fit the total and time is not up.
   bool affords(int n);
+  /// How many of n steps of an iteration each the total still has room
+  /// for, from the first: those a loop checking over() before each would
+  /// take while time is not up.
+  int fitting(int n) const { return std::clamp(shares_.total - iterations_, 0, n); }
   /// Whether time is up, for passes that spend no iterations.
   bool time_up();
   /// Notes that time stopped a phase outside the budget's own checks.

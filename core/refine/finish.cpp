@@ -25,20 +25,12 @@ constexpr std::int64_t kStraightenWorkPerCell = 64;
 /// Per robot, whether polish_latest polished its path.
 using Polished = std::vector<char>;
 
-/// Robot r's sub-area planned again at `effort`; the path replaces r's
-/// when better_within(..., effort.turns_within) says so (plain better()
-/// when turns_within is 0). With `weigh`, every candidate is kept for the
-/// passes after (AreaPlanner::weigh). One iteration.
-void replan(SearchContext& ctx, SearchState& s, int r, const PathEffort& effort, bool weigh = false) {
+/// Robot r's sub-area planned again at `effort`, as `planned`; the path
+/// replaces r's when better_within(..., effort.turns_within) says so
+/// (plain better() when turns_within is 0). One iteration.
+void adopt(SearchContext& ctx, SearchState& s, int r, const PathEffort& effort, PlanMemo::Answer planned) {
   ctx.budget.spend();
   const auto i = static_cast<std::size_t>(r);
-  PlanMemo::Answer planned;
-  if (weigh) {
-    AreaPath weighed = ctx.planner.weigh(r, s.cells[i], effort);
-    planned = PlanMemo::Answer{.path = std::move(weighed.path), .chosen = weighed.chosen};
-  } else {
-    planned = ctx.planner.planned(r, s.cells[i], effort);
-  }
   s.variant[i] = planned.chosen;
   const PathCost cost = ctx.planner.cost_for(r, planned.path);
   if (better_within(cost, s.cost[i], effort.turns_within)) {
@@ -46,6 +38,27 @@ void replan(SearchContext& ctx, SearchState& s, int r, const PathEffort& effort,
     s.cost[i] = cost;
     ++ctx.counts.accepted;
   }
+}
+
+/// adopt() of robot r's sub-area planned again at `effort`.
+void replan(SearchContext& ctx, SearchState& s, int r, const PathEffort& effort) {
+  adopt(ctx, s, r, effort, ctx.planner.planned(r, s.cells[static_cast<std::size_t>(r)], effort));
+}
+
+/// adopt() of the first robots' sub-areas planned again at `effort`, as
+/// many as the budget affords, until time is up, like a loop checking
+/// budget.over() before each robot; with `weigh`, every candidate is kept
+/// for the passes after (AreaPlanner::weigh). The robots are planned on
+/// options.threads threads, then adopted in order.
+void replan_first(SearchContext& ctx, SearchState& s, const PathEffort& effort, bool weigh) {
+  const int count = ctx.budget.fitting(ctx.robots());
+  if (count == 0 || ctx.budget.time_up()) return;
+  const std::vector<PathAsk> asks = asks_for_first(s.cells, count, effort);
+  std::vector<PlanMemo::Answer> planned = weigh ? ctx.planner.weigh_all(asks, ctx.budget.deadline())
+                                                : ctx.planner.planned_all(asks, ctx.budget.deadline());
+  if (static_cast<int>(planned.size()) < count) ctx.budget.note_time_stop();
+  for (std::size_t i = 0; i < planned.size(); ++i)
+    adopt(ctx, s, static_cast<int>(i), effort, std::move(planned[i]));
 }
 
 /// replan() without a polish, answered from the candidates the finishing
@@ -79,10 +92,7 @@ bool walks_worth_it(const SearchContext& ctx) {
 void weigh_paths(SearchContext& ctx, SearchState& s) {
   const PathEffort effort{.variant = kEveryVariant, .walks = walks_worth_it(ctx)};
   ctx.planner.start_weighing(ctx.robots(), effort.walks);
-  for (int r = 0; r < ctx.robots(); ++r) {
-    if (ctx.budget.over()) return;
-    replan(ctx, s, r, effort, true);
-  }
+  replan_first(ctx, s, effort, true);
 }
 
 /// The latest robot's path is shortened by an iterated local search,
@@ -158,10 +168,7 @@ void straighten_paths(SearchContext& ctx, SearchState& s) {
 }  // namespace
 
 void improve_paths(SearchContext& ctx, SearchState& s, const PathEffort& effort) {
-  for (int r = 0; r < ctx.robots(); ++r) {
-    if (ctx.budget.over()) return;
-    replan(ctx, s, r, effort);
-  }
+  replan_first(ctx, s, effort, false);
 }
 
 void finish(SearchContext& ctx, SearchState& s) {

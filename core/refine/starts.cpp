@@ -130,12 +130,15 @@ void plan_owned(SearchContext& ctx, SearchState& s, int parity) {
   const PathEffort effort{
       .variant = {.parity = parity, .rows_first = PathVariant::kEither, .kind = PathVariant::Kind::kAny},
       .walks = true};
+  // Every path is planned: the callers checked that the budget affords
+  // them all.
+  std::vector<PlanMemo::Answer> planned =
+      ctx.planner.planned_all(asks_for_first(s.cells, ctx.robots(), effort), Deadline{});
   for (int r = 0; r < ctx.robots(); ++r) {
     const auto i = static_cast<std::size_t>(r);
     ctx.budget.spend();
-    PlanMemo::Answer planned = ctx.planner.planned(r, s.cells[i], effort);
-    s.paths[i] = std::move(planned.path);
-    s.variant[i] = planned.chosen;
+    s.paths[i] = std::move(planned[i].path);
+    s.variant[i] = planned[i].chosen;
     s.cost[i] = ctx.planner.cost_for(r, s.paths[i]);
   }
 }

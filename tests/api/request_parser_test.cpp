@@ -63,6 +63,7 @@ TEST(RequestParser, AppliesEveryOption) {
                     {"time_limit_ms", 20},
                     {"refine_iterations", 7},
                     {"turn_cost", 0.5},
+                    {"threads", 4},
                     {"darp", {{"max_iter", 50}, {"cc_variation", 0.02}, {"random_level", 0.001}}}});
   request["robots"][0]["speed"] = 2.5;
   const ParseResult result = parse_plan_request(request, RequestLimits{});
@@ -79,6 +80,7 @@ TEST(RequestParser, AppliesEveryOption) {
   EXPECT_EQ(parsed.options.time_limit_ms, 20);
   EXPECT_EQ(parsed.options.refine_iterations, 7);
   EXPECT_EQ(parsed.options.turn_cost, 0.5);
+  EXPECT_EQ(parsed.options.threads, 4);
   EXPECT_EQ(parsed.options.darp.max_iter, 50);
   EXPECT_EQ(parsed.options.darp.cc_variation, 0.02);
   EXPECT_EQ(parsed.options.darp.random_level, 0.001);
@@ -502,7 +504,7 @@ TEST(OptionsParser, ListsTheOptionsWhenNoneIsClose) {
   EXPECT_TRUE(only_field_error(
       with_options({{"algorithm", "fast"}}), "/options/algorithm",
       "is not a field of options, which has partitioner, k1, k2, supplemental_paths, seed, "
-      "timeout_ms, unreachable, refine, time_limit_ms, refine_iterations, turn_cost and darp"));
+      "timeout_ms, unreachable, refine, time_limit_ms, refine_iterations, turn_cost, threads and darp"));
 }
 
 TEST(OptionsParser, RefusesAnUnknownPartitioner) {
@@ -564,6 +566,22 @@ TEST(OptionsParser, RefusesRefineIterationsOutOfRange) {
 TEST(OptionsParser, RefusesANegativeTurnCost) {
   EXPECT_TRUE(only_field_error(with_options({{"turn_cost", -0.5}}), "/options/turn_cost",
                                "must be a number from 0.0 to 1000.0, got -0.5"));
+}
+
+TEST(OptionsParser, ThreadsDefaultToOne) {
+  const ParseResult result = parse_plan_request(with_options(json::object()), RequestLimits{});
+  ASSERT_TRUE(std::holds_alternative<PlanRequest>(result));
+  EXPECT_EQ(std::get<PlanRequest>(result).options.threads, 1);
+}
+
+TEST(OptionsParser, RefusesThreadsThatAreNotACountFromOneTo64) {
+  const std::string message = "must be an integer from 1 to 64 (threads the refinement may use), got ";
+  EXPECT_TRUE(only_field_error(with_options({{"threads", 0}}), "/options/threads", message + "0"));
+  EXPECT_TRUE(only_field_error(with_options({{"threads", -1}}), "/options/threads", message + "-1"));
+  EXPECT_TRUE(only_field_error(with_options({{"threads", 1.5}}), "/options/threads", message + "1.5"));
+  EXPECT_TRUE(only_field_error(with_options({{"threads", "two"}}), "/options/threads",
+                               message + "the string \"two\""));
+  EXPECT_TRUE(only_field_error(with_options({{"threads", 65}}), "/options/threads", message + "65"));
 }
 
 TEST(OptionsParser, RefusesDarpThatIsNotAnObject) {

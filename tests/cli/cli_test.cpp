@@ -263,6 +263,27 @@ TEST_F(Cli, RefusesABadMaxNodes) {
       << json_format.err;
 }
 
+TEST_F(Cli, PlansTheSameOnSeveralThreads) {
+  const Run one = gridsweep("plan " + quoted(kExamples / "small.request.json"));
+  const Run three = gridsweep("plan --threads 3 " + quoted(kExamples / "small.request.json"));
+  ASSERT_EQ(three.status, 0) << three.err;
+  EXPECT_EQ(blank_timings(json::parse(three.out)), blank_timings(json::parse(one.out)));
+}
+
+TEST_F(Cli, RefusesABadThreadCount) {
+  for (const std::string bad : {"0", "65", "two", "1.5", "-1"}) {
+    const Run run = gridsweep("plan --threads " + bad + " " + quoted(kExamples / "small.request.json"));
+    EXPECT_EQ(run.status, 2) << bad;
+    EXPECT_EQ(run.out, "") << bad;
+    EXPECT_EQ(
+        run.err.rfind("gridsweep plan: --threads must be an integer in [1, 64], got '" + bad + "'\n", 0), 0u)
+        << run.err;
+  }
+  const Run missing = gridsweep("plan " + quoted(kExamples / "small.request.json") + " --threads");
+  EXPECT_EQ(missing.status, 2);
+  EXPECT_EQ(missing.err.rfind("gridsweep plan: --threads needs a value\n", 0), 0u) << missing.err;
+}
+
 TEST_F(Cli, RefusesAFormatFlagWithoutAValue) {
   const Run run = gridsweep("plan " + quoted(kExamples / "small.request.json") + " --format");
   EXPECT_EQ(run.status, 2);
@@ -271,8 +292,8 @@ TEST_F(Cli, RefusesAFormatFlagWithoutAValue) {
 
 TEST_F(Cli, HelpPlanListsTheFormats) {
   const Run run = gridsweep("help plan");
-  for (const char* format :
-       {"--format vda5050", "--format nav_path", "--format geojson", "--format csv", "--max-nodes N"}) {
+  for (const char* format : {"--format vda5050", "--format nav_path", "--format geojson", "--format csv",
+                             "--max-nodes N", "--threads N"}) {
     EXPECT_NE(run.out.find(format), std::string::npos) << format;
   }
 }
