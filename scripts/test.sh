@@ -13,7 +13,7 @@
 # counts run in the fast stage.
 #
 # Stages: fast (ctest in build/, all labels but container), asan (ASan+UBSan:
-# unit, api, server, fuzz), tsan (ThreadSanitizer: server), fuzz (libFuzzer on
+# unit, api, server, fuzz), tsan (ThreadSanitizer: server, refine threads), fuzz (libFuzzer on
 # the request parser and the map decoders), format (clang-format), tidy (clang-tidy), container
 # (builds and runs the image). A label with no tests yet is skipped, not failed.
 # Optional: soak (bench/load/soak.py on build/: RSS, fds, /metrics under load).
@@ -82,10 +82,12 @@ stage_asan() {
 
 stage_tsan() {
   configure build-tsan -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS=-O1 -DGRIDSWEEP_SANITIZE=thread &&
-    build_test_folders build-tsan server &&
+    build_test_folders build-tsan server refine &&
     # Two drain tests need a 300x300 plan to finish inside its 60 s deadline,
     # which TSan's slowdown breaks (504); they run in the fast and asan stages.
-    run_ctest build-tsan -L '^server$' -E 'ReadinessFailsWhileDraining|SigtermDrainsInFlightWorkAndExitsZero'
+    run_ctest build-tsan -L '^server$' -E 'ReadinessFailsWhileDraining|SigtermDrainsInFlightWorkAndExitsZero' &&
+    # The refinement's batches on several threads (options.threads).
+    run_ctest build-tsan -R '^(RefineThreads|RunInOrder)\.'
 }
 
 stage_fuzz() {
