@@ -10,6 +10,7 @@ namespace gridsweep::refine_detail {
 std::vector<PathAsk> asks_for_first(const std::vector<std::vector<int>>& cells, int count,
                                     const PathEffort& effort) {
   std::vector<PathAsk> asks;
+  asks.reserve(static_cast<std::size_t>(count));
   for (int r = 0; r < count; ++r)
     asks.push_back(PathAsk{.robot = r, .cells = cells[static_cast<std::size_t>(r)], .effort = effort});
   return asks;
@@ -65,6 +66,7 @@ std::vector<PlanMemo::Answer> AreaPlanner::planned_all(const std::vector<PathAsk
   // The memo's answers are looked up before any is stored, so the
   // pointers stay valid while the tasks copy them.
   std::vector<const PlanMemo::Answer*> known;
+  known.reserve(asks.size());
   for (const PathAsk& ask : asks) known.push_back(memo_.find(ask.robot, ask.cells, ask.effort));
   out.resize(asks.size());
   const auto plan_one = [&](int k) {
