@@ -56,19 +56,18 @@ Start& search_starts(SearchContext& ctx, std::array<Start, 4>& starts, GivenPart
   if (compact_given || compact_made) {
     // Squaring the compact split up re-attaches the cells it cuts off,
     // which on maps of narrow passages hands whole rooms over; a search on
-    // whole blocks wins that back on a roomy budget only. On smaller ones
-    // the split is searched as it is, shared out again by the robots'
-    // rates first.
-    if (shares.roomy && ctx.budget.affords(ctx.robots())) {
+    // whole blocks wins that back only on a roomy budget, so the split is
+    // searched as it is too, shared out again by the robots' rates first.
+    if (shares.roomy && ctx.budget.affords(2 * ctx.robots())) {
       compact_squared.state.owner = compact.state.owner;
       refine_detail::square_up(ctx, compact_squared.state, compact_squared.parity);
       search(ctx, compact_squared.state,
              searching(compact_squared.parity, ctx.budget.cap_after(shares.per_start)));
-    } else {
-      if (compact_made) refine_detail::plan_owned(ctx, compact.state, compact.parity);
-      refine_detail::even_by_time(ctx, compact.state);
-      search(ctx, compact.state, searching(compact.parity, shares.searches));
     }
+    if (compact_made) refine_detail::plan_owned(ctx, compact.state, compact.parity);
+    refine_detail::even_by_time(ctx, compact.state);
+    const int cap = shares.roomy ? ctx.budget.cap_after(shares.per_start) : shares.searches;
+    search(ctx, compact.state, searching(compact.parity, cap));
   }
   Start* best = &starts[0];
   for (Start& start : starts) {
@@ -95,12 +94,12 @@ RefineStop stop_of(const refine_detail::Budget& budget, bool search_cut) {
 
 }  // namespace
 
-// On roomy budgets three starts are searched, each with a share of the
-// budget, then the best of them with the rest: the partition squared up to
-// whole 2x2 blocks of the alignment the obstacles leave most blocks whole
-// in, where cycle merging is exact; compact sub-areas of the right sizes
-// squared up the same way; and, on small maps only, the plan as given. On
-// smaller budgets (large maps) the compact sub-areas alone, as they are. The finishing
+// Up to four starts are searched, each with a share of the budget, then
+// the best of them with the rest: compact sub-areas of the right sizes as
+// they are; on roomy budgets, the partition squared up to whole 2x2 blocks
+// of the alignment the obstacles leave most blocks whole in, where cycle
+// merging is exact, and the compact sub-areas squared up the same way; and,
+// on small maps only, the plan as given. The finishing
 // passes keep a share of their own (BudgetShares), so a search that uses
 // all it may use is still followed by them.
 bool refine_searches_partition(const Problem& problem, const PlanOptions& options) {
