@@ -3,8 +3,8 @@
 #include <gtest/gtest.h>
 
 #include "core/planner.hpp"
-#include "tests/support/generated_maps.hpp"
 #include "tests/property_count.hpp"
+#include "tests/support/generated_maps.hpp"
 #include "tests/support/plan_checks.hpp"
 
 namespace gridsweep {

@@ -5,8 +5,8 @@
 
 #include "core/coverage/istc.hpp"
 #include "core/metrics.hpp"
-#include "tests/support/generated_maps.hpp"
 #include "tests/support/drawn_map.hpp"
+#include "tests/support/generated_maps.hpp"
 
 namespace gridsweep {
 namespace {

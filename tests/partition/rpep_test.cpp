@@ -8,8 +8,8 @@
 #include "core/partition/redistribute.hpp"
 #include "core/partition/rpep.hpp"
 #include "core/validate.hpp"
-#include "tests/support/generated_maps.hpp"
 #include "tests/support/drawn_map.hpp"
+#include "tests/support/generated_maps.hpp"
 
 namespace gridsweep {
 namespace {
