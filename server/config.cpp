@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <thread>
 
+#include "core/options.hpp"
+
 namespace gridsweep::server {
 namespace {
 
@@ -25,6 +27,8 @@ std::vector<IntOption> int_options() {
   return {
       {"port", 0, 65535, [](ServerConfig& c, long long v) { c.port = static_cast<int>(v); }},
       {"workers", 0, 1024, [](ServerConfig& c, long long v) { c.workers = static_cast<int>(v); }},
+      {"max-threads", 0, kMaxThreads,
+       [](ServerConfig& c, long long v) { c.max_threads = static_cast<int>(v); }},
       {"queue", 0, 100'000, [](ServerConfig& c, long long v) { c.queue = static_cast<int>(v); }},
       {"max-body-bytes", 1024, 1LL << 30,
        [](ServerConfig& c, long long v) { c.max_body_bytes = static_cast<std::size_t>(v); }},
@@ -178,8 +182,9 @@ std::variant<ServerConfig, std::string> parse_serve_config(const std::vector<std
 }
 
 ServerConfig resolve_defaults(ServerConfig config, const std::string& executable_path) {
-  if (config.workers == 0)
-    config.workers = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  if (config.workers == 0) config.workers = cores;
+  if (config.max_threads == 0) config.max_threads = std::max(1, cores / config.workers);
   // Every sync request waiting on the pool holds an HTTP thread, and idle or
   // slow sockets hold one each until their timeout: size for both, with room.
   if (config.http_threads == 0) config.http_threads = config.workers + config.queue + 128;
@@ -202,6 +207,8 @@ std::string serve_usage() {
       "  --data-dir DIR         SQLite plan store (gridsweep-data)\n"
       "  --web-dir DIR          static viewer (installed share/gridsweep/web, else the source tree)\n"
       "  --workers N            planning threads (one per core)\n"
+      "  --max-threads N        threads one plan may use, options.threads capped to it\n"
+      "                         (cores / workers, at least 1)\n"
       "  --queue N              planning jobs waiting for a worker (64); beyond: 503\n"
       "  --max-body-bytes N     largest request body (4194304); beyond: 413\n"
       "  --max-cells N          largest map, rows * cols (4194304)\n"

@@ -18,7 +18,11 @@ struct ServerConfig {
   std::string host = "0.0.0.0";
   int port = 8080;
   int workers = 0;  ///< planning threads; 0: one per core
-  int queue = 64;   ///< planning jobs waiting for a worker
+  /// Threads one plan's refinement may use (options.threads is capped to
+  /// it); 0: the cores left to each worker, so workers x threads never
+  /// exceeds the cores.
+  int max_threads = 0;
+  int queue = 64;  ///< planning jobs waiting for a worker
   std::size_t max_body_bytes = 4 * 1024 * 1024;
   api::RequestLimits limits;  ///< max cells, robots, timeouts, JSON depth
   std::string data_dir = "gridsweep-data";

@@ -246,6 +246,9 @@ PlanService::JobOutcome PlanService::execute(Job& job) {
     job.deadline_at = std::chrono::steady_clock::now() + std::chrono::milliseconds(job.request.timeout_ms);
   }
   const auto started = std::chrono::steady_clock::now();
+  // A worker runs one plan, and the plan at most max_threads threads, so
+  // the pool never runs more planning threads than workers x max_threads.
+  job.request.options.threads = std::min(job.request.options.threads, config_.max_threads);
   api::RunOutcome ran =
       api::run_plan_request(job.request, Deadline(job.deadline_at, &job.cancelled), planner_);
   if (auto* planned = std::get_if<api::PlannedResponse>(&ran)) {

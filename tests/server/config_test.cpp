@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <map>
+#include <thread>
 
 #include "server/config.hpp"
 
@@ -83,6 +85,23 @@ TEST(ServeConfig, AutoValuesAreResolved) {
   EXPECT_GE(resolved.workers, 1);
   EXPECT_GT(resolved.http_threads, resolved.workers + resolved.queue);
   EXPECT_EQ(resolved.web_dir, GRIDSWEEP_SOURCE_WEB_DIR);
+}
+
+// Workers x threads a plan may use never exceeds the cores unless the
+// operator says so: one worker a core leaves each plan one thread.
+TEST(ServeConfig, ThreadsAPlanMayUseFollowTheWorkers) {
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  ServerConfig one_a_core;
+  EXPECT_EQ(resolve_defaults(one_a_core, "/nonexistent/bin/gridsweep").max_threads, 1);
+  ServerConfig one_worker;
+  one_worker.workers = 1;
+  EXPECT_EQ(resolve_defaults(one_worker, "/nonexistent/bin/gridsweep").max_threads, cores);
+  auto parsed = parse_serve_config({"--max-threads", "4"}, env_of({}));
+  ASSERT_TRUE(std::holds_alternative<ServerConfig>(parsed)) << std::get<std::string>(parsed);
+  EXPECT_EQ(std::get<ServerConfig>(parsed).max_threads, 4);
+  auto too_many = parse_serve_config({"--max-threads", "65"}, env_of({}));
+  ASSERT_TRUE(std::holds_alternative<std::string>(too_many));
+  EXPECT_NE(std::get<std::string>(too_many).find("--max-threads"), std::string::npos);
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <sqlite3.h>
 
+#include <atomic>
 #include <fstream>
 
 #include "support.hpp"
@@ -33,6 +34,25 @@ class Routes : public ::testing::Test {
   TempDir dir_;
   TestServer server_;
 };
+
+// A plan asks for more threads than --max-threads: the planner gets the cap.
+TEST(PlanThreads, ARequestsThreadsAreCappedAtMaxThreads) {
+  TempDir dir;
+  ServerConfig config = test_config(dir.path());
+  config.max_threads = 2;
+  std::atomic<int> seen{0};
+  TestServer server(config,
+                    [&seen](const Problem& problem, const PlanOptions& options, const Deadline& deadline) {
+                      seen = options.threads;
+                      return gridsweep::plan(problem, options, deadline);
+                    });
+  auto client = server.client();
+  const std::string body = plan_body({"....", "...."}, {{0, 0}, {1, 3}}, {{"threads", 8}});
+  auto answer = client.Post("/v1/plans", body, "application/json");
+  ASSERT_TRUE(answer);
+  ASSERT_EQ(answer->status, 200) << answer->body;
+  EXPECT_EQ(seen.load(), 2);
+}
 
 TEST_F(Routes, HealthAndReadiness) {
   auto client = server_.client();
