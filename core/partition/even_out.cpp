@@ -20,6 +20,8 @@ constexpr int kChainsPerRobot = 40;
 constexpr std::array<Cell, 8> kRing{{{-1, 0}, {-1, 1}, {0, 1}, {1, 1}, {1, 0}, {1, -1}, {0, -1}, {-1, -1}}};
 
 constexpr int kNoGroup = -1;
+/// A sub-area the chain search has not reached yet (kNoOwner marks its root).
+constexpr int kUnreached = kNoOwner - 1;
 
 /// One chain: sub-areas in order, the first gives to the second, and so on.
 using Chain = std::vector<int>;
@@ -98,7 +100,7 @@ class EvenOut {
   /// (the one furthest under among those as few hops away), over pairs of
   /// neighbours not found blocked; just the donor when none is reachable.
   Chain chain_from(int donor) {
-    std::vector<int> parent(static_cast<std::size_t>(robots_), kNoOwner - 1);
+    std::vector<int> parent(static_cast<std::size_t>(robots_), kUnreached);
     parent[static_cast<std::size_t>(donor)] = kNoOwner;
     std::vector<int> level{donor};
     // A sub-area a fraction of a cell under its target can take one cell
@@ -109,7 +111,7 @@ class EvenOut {
       int end = kNoOwner;
       for (const int a : level) {
         for (const int b : neighbours_[static_cast<std::size_t>(a)]) {
-          if (parent[static_cast<std::size_t>(b)] != kNoOwner - 1 || is_blocked(a, b)) continue;
+          if (parent[static_cast<std::size_t>(b)] != kUnreached || is_blocked(a, b)) continue;
           parent[static_cast<std::size_t>(b)] = a;
           next.push_back(b);
           if (excess(b) < -1.0 && (end == kNoOwner || excess(b) < excess(end))) end = b;
@@ -131,9 +133,11 @@ class EvenOut {
   }
 
   /// Moves cells along the chain from its far end back to the donor, each
-  /// hop giving what the hop after it gave, so the sub-areas between keep
-  /// their sizes: a sub-area gives only once it got, and never more than it
-  /// passes on. Returns the cells the donor gave.
+  /// hop giving what the hop after it moved, so the sub-areas between keep
+  /// their sizes: each gives first, then gets as much back from the hop
+  /// before it (or less, when that hop moves less), so none is left holding
+  /// cells it could not pass on (decision 0006). Returns the cells the
+  /// donor gave.
   int move_along(const Chain& chain) {
     const double room = std::min(excess(chain.front()), -excess(chain.back()));
     int amount = std::max(1, static_cast<int>(room));
