@@ -164,7 +164,8 @@ void even_by_time(SearchContext& ctx, SearchState& s) {
     evened.owner = std::move(partition.owner);
     plan_owned(ctx, evened, kSingleCells);
     if (!evened.beats(s)) return;
-    // Another round helps only when the robot finishing last changed.
+    // Another round only after one that lowered the objective: rounds at
+    // the same makespan would only spend the search's iterations.
     const bool sooner = evened.objective() < s.objective() - kEps;
     s = std::move(evened);
     if (!sooner) return;
