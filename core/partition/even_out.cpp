@@ -3,8 +3,11 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <span>
 #include <unordered_map>
 #include <vector>
+
+#include "core/breadth_first.hpp"
 
 namespace gridsweep {
 
@@ -395,36 +398,29 @@ class EvenOut {
 std::vector<double> fair_shares(const Problem& problem, const Partition& partition,
                                 const std::vector<double>& weights) {
   const Grid& grid = problem.grid();
+  // Which connected part of the owned cells each cell is in, and the cells
+  // of each part.
   std::vector<int> part(static_cast<std::size_t>(grid.size()), kNoOwner);
   std::vector<int> cells_in_part;
-  std::vector<int> queue;
-  std::array<int, 4> next{};
+  BreadthFirst search(grid);
+  const auto owned = [&](int, int to) { return partition.owner_of(to) != kNoOwner; };
   for (int i = 0; i < grid.size(); ++i) {
     if (partition.owner_of(i) == kNoOwner || part[static_cast<std::size_t>(i)] != kNoOwner) continue;
     const int id = static_cast<int>(cells_in_part.size());
-    part[static_cast<std::size_t>(i)] = id;
-    queue.assign(1, i);
-    for (std::size_t head = 0; head < queue.size(); ++head) {
-      const int n = grid.free_neighbours(queue[head], next);
-      for (int k = 0; k < n; ++k) {
-        const auto j = static_cast<std::size_t>(next[static_cast<std::size_t>(k)]);
-        if (partition.owner[j] == kNoOwner || part[j] != kNoOwner) continue;
-        part[j] = id;
-        queue.push_back(static_cast<int>(j));
-      }
-    }
-    cells_in_part.push_back(static_cast<int>(queue.size()));
+    const std::vector<int>& reached = search.search(std::span<const int>(&i, 1), owned);
+    for (const int cell : reached) part[static_cast<std::size_t>(cell)] = id;
+    cells_in_part.push_back(static_cast<int>(reached.size()));
   }
-  std::vector<double> speed_in_part(cells_in_part.size(), 0.0);
+  std::vector<double> weight_in_part(cells_in_part.size(), 0.0);
   const auto part_of = [&](int r) {
     return static_cast<std::size_t>(part[static_cast<std::size_t>(problem.start_index(r))]);
   };
   for (int r = 0; r < problem.robot_count(); ++r)
-    speed_in_part[part_of(r)] += weights[static_cast<std::size_t>(r)];
+    weight_in_part[part_of(r)] += weights[static_cast<std::size_t>(r)];
   std::vector<double> shares;
   for (int r = 0; r < problem.robot_count(); ++r) {
     const std::size_t p = part_of(r);
-    shares.push_back(cells_in_part[p] * weights[static_cast<std::size_t>(r)] / speed_in_part[p]);
+    shares.push_back(cells_in_part[p] * weights[static_cast<std::size_t>(r)] / weight_in_part[p]);
   }
   return shares;
 }
