@@ -1,6 +1,7 @@
 #include "core/refine/area_planner.hpp"
 
 #include <algorithm>
+#include <array>
 #include <utility>
 
 #include "core/refine/parallel.hpp"
@@ -97,6 +98,40 @@ CoveragePath AreaPlanner::for_move(int r, const std::vector<int>& cells, const P
     if (!repaired.cells.empty()) return repaired;
   }
   return planned(r, cells, PathEffort{.variant = variant, .walks = false}).path;
+}
+
+bool AreaPlanner::pair_in_parallel(const PathAsk& receiver, const PathAsk& donor) const {
+  // Starting a thread costs tens of microseconds, about what a cycle merge
+  // of a few hundred cells takes.
+  constexpr std::size_t kCellsWorthAThread = 512;
+  return options_.threads > 1 && std::min(receiver.cells.size(), donor.cells.size()) >= kCellsWorthAThread;
+}
+
+AreaPlanner::MovePaths AreaPlanner::for_move_pair(
+    const PathAsk& receiver, const PathAsk& donor,
+    const std::function<bool(const CoveragePath&)>& wants_donor) {
+  const PlanMemo::Answer* known_receiver = memo_.find(receiver.robot, receiver.cells, receiver.effort);
+  const PlanMemo::Answer* known_donor = memo_.find(donor.robot, donor.cells, donor.effort);
+  if (known_receiver != nullptr || known_donor != nullptr || !pair_in_parallel(receiver, donor)) {
+    MovePaths paths{.receiver = planned(receiver.robot, receiver.cells, receiver.effort).path, .donor = {}};
+    if (wants_donor(paths.receiver)) paths.donor = planned(donor.robot, donor.cells, donor.effort).path;
+    return paths;
+  }
+  // Neither is known: both are planned afresh, neither touching the
+  // memo or the distance tables until both are done.
+  std::array<PlanMemo::Answer, 2> answers;
+  const std::array<const PathAsk*, 2> asks{&receiver, &donor};
+  run_all(2, 2, [&](int k) {
+    const PathAsk& ask = *asks[static_cast<std::size_t>(k)];
+    answers[static_cast<std::size_t>(k)] = plan_afresh(ask.robot, ask.cells, ask.effort, nullptr);
+  });
+  memo_.store(receiver.robot, receiver.cells, receiver.effort, answers[0]);
+  MovePaths paths{.receiver = std::move(answers[0].path), .donor = {}};
+  if (!wants_donor(paths.receiver)) return paths;
+  if (memo_.find(donor.robot, donor.cells, donor.effort) == nullptr)
+    memo_.store(donor.robot, donor.cells, donor.effort, answers[1]);
+  paths.donor = std::move(answers[1].path);
+  return paths;
 }
 
 void AreaPlanner::start_weighing(int robots, bool walks) {

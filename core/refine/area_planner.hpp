@@ -1,6 +1,8 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
+#include <optional>
 #include <vector>
 
 #include "core/coverage/coverage_path.hpp"
@@ -57,6 +59,21 @@ class AreaPlanner {
   CoveragePath for_move(int r, const std::vector<int>& cells, const PathVariant& variant,
                         const CoveragePath& before, int polish_kicks);
 
+  /// A move's two paths when neither is polished: the receiver's, and the
+  /// donor's only when `wants_donor` holds for the receiver's (as a move
+  /// whose receiver finishes too late is dropped unpriced). Each is what
+  /// for_move gives without a polish. On two threads, when options.threads
+  /// allows and both sub-areas are large enough to pay for a thread, the
+  /// donor's is planned beside the receiver's and dropped unkept when not
+  /// wanted, so the answers and the memo are those of planning them one
+  /// after the other whatever the thread count.
+  struct MovePaths {
+    CoveragePath receiver;
+    std::optional<CoveragePath> donor;
+  };
+  MovePaths for_move_pair(const PathAsk& receiver, const PathAsk& donor,
+                          const std::function<bool(const CoveragePath&)>& wants_donor);
+
   /// Forgets the weighed candidates; those weighed from now on were
   /// weighed with or without the walks as `walks` says.
   void start_weighing(int robots, bool walks);
@@ -85,6 +102,8 @@ class AreaPlanner {
   /// polished, as a polish keeps the distance tables that only the calling
   /// thread may touch.
   bool parallel(const std::vector<PathAsk>& asks) const;
+  /// Whether a move's two sub-areas are worth a thread each.
+  bool pair_in_parallel(const PathAsk& receiver, const PathAsk& donor) const;
 
   const Problem& problem_;
   const PlanOptions& options_;

@@ -27,10 +27,36 @@ double at_least_time(const SearchContext& ctx, int r, const std::vector<int>& ce
   return static_cast<double>(cells.size()) / ctx.speed(r);
 }
 
+namespace {
+
+/// price() when neither path is polished: the two may be planned at once.
+bool price_unpolished(SearchContext& ctx, const SearchState& s, Move& move, double limit) {
+  const auto a = static_cast<std::size_t>(move.donor);
+  const auto b = static_cast<std::size_t>(move.receiver);
+  const PathAsk receiver{.robot = move.receiver,
+                         .cells = move.receiver_cells,
+                         .effort = PathEffort{.variant = s.variant[b], .walks = false}};
+  const PathAsk donor{.robot = move.donor,
+                      .cells = move.donor_cells,
+                      .effort = PathEffort{.variant = s.variant[a], .walks = false}};
+  AreaPlanner::MovePaths paths = ctx.planner.for_move_pair(receiver, donor, [&](const CoveragePath& path) {
+    return ctx.planner.cost_for(move.receiver, path).time <= limit;
+  });
+  move.receiver_path = std::move(paths.receiver);
+  move.receiver_cost = ctx.planner.cost_for(move.receiver, move.receiver_path);
+  if (!paths.donor) return false;
+  move.donor_path = std::move(*paths.donor);
+  move.donor_cost = ctx.planner.cost_for(move.donor, move.donor_path);
+  return true;
+}
+
+}  // namespace
+
 bool price(SearchContext& ctx, const SearchState& s, const SearchMode& mode, Move& move, double limit) {
   const auto a = static_cast<std::size_t>(move.donor);
   const auto b = static_cast<std::size_t>(move.receiver);
   if (at_least_time(ctx, move.receiver, move.receiver_cells) > limit) return false;
+  if (mode.polish_kicks == kNoPolish) return price_unpolished(ctx, s, move, limit);
   move.receiver_path =
       ctx.planner.for_move(move.receiver, move.receiver_cells, s.variant[b], s.paths[b], mode.polish_kicks);
   move.receiver_cost = ctx.planner.cost_for(move.receiver, move.receiver_path);

@@ -71,6 +71,20 @@ TEST(RefineThreads, EveryThreadCountGivesTheSamePlan) {
   }
 }
 
+// Sub-areas of several hundred cells: a move's two paths are planned at
+// once, and a donor's planned ahead is dropped when its receiver fails.
+TEST(RefineThreads, MovesPricedOnTwoThreadsGiveTheSamePlan) {
+  const Problem problem =
+      generated_problem(MapSpec{.rows = 64, .cols = 64, .obstacle_share = 0.1, .robots = 4, .seed = 13});
+  PlanOptions options;
+  options.refine_iterations = 300;
+  options.threads = 1;
+  const Plan one = plan(problem, options);
+  EXPECT_TRUE(testing_support::is_valid_plan(problem, one));
+  options.threads = 2;
+  expect_same_plan(one, plan(problem, options), "64x64, 2 threads");
+}
+
 TEST(RefineThreads, TheStatsDoNotDependOnTheThreadCount) {
   const Problem problem = generated_problem(maps()[2]);
   PlanOptions options;
