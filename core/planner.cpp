@@ -31,6 +31,19 @@ Deadline a_third_of(const Deadline& deadline) {
   return deadline.sooner(now + (deadline.at() - now) / 3);
 }
 
+/// What checking a plan and handing it over cost, in searches over the
+/// map: the metrics' and the validation's (about two), and the caller
+/// writing the answer, every cell of the map and of the paths (about ten,
+/// measured on a 2048x2048 map with 1024 robots).
+constexpr int kHandOverPasses = 12;
+
+/// The deadline for the planning itself: `deadline` brought forward by
+/// the time the plan's checks and hand-over take, `one_pass` a search.
+Deadline before_hand_over(const Deadline& deadline, Clock::duration one_pass) {
+  if (deadline.at() == Deadline::Clock::time_point::max()) return deadline;
+  return deadline.sooner(deadline.at() - kHandOverPasses * one_pass);
+}
+
 Partition make_partition(const Problem& problem, const PlanOptions& options, const Deadline& deadline) {
   switch (options.partitioner) {
     case PartitionerKind::kRpep: {
@@ -71,9 +84,10 @@ std::optional<Problem> without_unreachable(const Problem& problem, const std::ve
 
 }  // namespace
 
-Plan plan(const Problem& requested, const PlanOptions& options, const Deadline& deadline) {
+Plan plan(const Problem& requested, const PlanOptions& options, const Deadline& given) {
   const auto t0 = Clock::now();
   const std::vector<int> unreachable = requested.unreachable_cells();
+  const Deadline deadline = before_hand_over(given, Clock::now() - t0);
   const std::optional<Problem> reduced = without_unreachable(requested, unreachable, options.unreachable);
   const Problem& problem = reduced ? *reduced : requested;
 

@@ -31,7 +31,10 @@ class UnreachableCells : public std::invalid_argument {
 /// The one entry point: partition, plan one path per robot, refine, compute
 /// the figures and validate the result. Throws UnreachableCells when
 /// free cells are unreachable and options.unreachable is kReject,
-/// DeadlineExceeded when the deadline passes, InvalidPlan on a bug.
+/// DeadlineExceeded when the deadline passes before a valid plan exists,
+/// InvalidPlan on a bug. The work stops short of the deadline by what
+/// validating the plan and writing it out take (a dozen searches over the
+/// map, timed on the first), so the answer is ready by the deadline.
 Plan plan(const Problem& requested, const PlanOptions& options, const Deadline& deadline = {});
 
 }  // namespace gridsweep

@@ -16,6 +16,7 @@ class Checker {
   std::vector<Violation> run() {
     if (!check_shapes()) return out_;
     check_owners();
+    count_area_cells();
     for (int r = 0; r < problem_.robot_count(); ++r) {
       check_sub_area(r);
       check_path(r);
@@ -61,14 +62,24 @@ class Checker {
       fail("start-in-area", "robot '" + id(r) + "' does not own its start " + to_string(grid.cell(start)));
       return;
     }
-    BreadthFirst search(grid);
-    search.search(std::span(&start, 1), [&](int, int to) { return plan_.partition.owner_of(to) == r; });
+    const std::vector<int>& reached =
+        search_.search(std::span(&start, 1), [&](int, int to) { return plan_.partition.owner_of(to) == r; });
+    // Reaching as many cells as the robot owns is reaching them all; only
+    // a sub-area in pieces costs a pass over the grid, to name a cell.
+    if (static_cast<int>(reached.size()) == area_cells_[static_cast<std::size_t>(r)]) return;
     for (int i = 0; i < grid.size(); ++i) {
-      if (plan_.partition.owner_of(i) == r && !search.reached(i)) {
+      if (plan_.partition.owner_of(i) == r && !search_.reached(i)) {
         fail("area-connected", "robot '" + id(r) + "' owns " + to_string(grid.cell(i)) +
                                    ", which is not connected to its start");
         return;
       }
+    }
+  }
+
+  void count_area_cells() {
+    area_cells_.assign(static_cast<std::size_t>(problem_.robot_count()), 0);
+    for (const int owner : plan_.partition.owner) {
+      if (owner >= 0 && owner < problem_.robot_count()) ++area_cells_[static_cast<std::size_t>(owner)];
     }
   }
 
@@ -145,6 +156,9 @@ class Checker {
   const Problem& problem_;
   const Plan& plan_;
   std::vector<Violation> out_;
+  /// One search for every sub-area: each resets only what the last reached.
+  BreadthFirst search_{problem_.grid()};
+  std::vector<int> area_cells_;  ///< cells each robot owns
 };
 
 }  // namespace

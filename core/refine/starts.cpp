@@ -139,8 +139,16 @@ void plan_owned(SearchContext& ctx, SearchState& s, int parity, Spend spend) {
       .walks = true};
   // Every path is planned: the callers checked that the budget affords
   // them all, or need the paths whatever the budget (Spend::kNothing).
+  // Once the deadline has passed, the rest get the quickest path there is,
+  // one cycle merge: a valid plan by the deadline beats a better one after.
   std::vector<PlanMemo::Answer> planned =
-      ctx.planner.planned_all(asks_for_first(s.cells, ctx.robots(), effort), Deadline{});
+      ctx.planner.planned_all(asks_for_first(s.cells, ctx.robots(), effort), ctx.budget.deadline());
+  const PathEffort quickest{.variant = {.parity = parity == kSingleCells ? 0 : parity,
+                                        .rows_first = 1,
+                                        .kind = PathVariant::Kind::kCycles},
+                            .walks = false};
+  for (auto r = static_cast<int>(planned.size()); r < ctx.robots(); ++r)
+    planned.push_back(ctx.planner.planned(r, s.cells[static_cast<std::size_t>(r)], quickest));
   for (int r = 0; r < ctx.robots(); ++r) {
     const auto i = static_cast<std::size_t>(r);
     if (spend == Spend::kIterations) ctx.budget.spend();

@@ -35,7 +35,8 @@ enum class Spend {
 
 /// Lists s's cells from s.owner and plans every path afresh with blocks
 /// of `parity` (kSingleCells for none), an iteration each unless `spend`
-/// says kNothing.
+/// says kNothing. Paths planned after the budget's deadline are one cycle
+/// merge each, the quickest valid path, so that the plan is ready in time.
 void plan_owned(SearchContext& ctx, SearchState& s, int parity, Spend spend = Spend::kIterations);
 
 /// Shares the cells out again at the rate each robot covers its own: a
