@@ -84,10 +84,10 @@ std::optional<Problem> without_unreachable(const Problem& problem, const std::ve
 
 }  // namespace
 
-Plan plan(const Problem& requested, const PlanOptions& options, const Deadline& given) {
+Plan plan(const Problem& requested, const PlanOptions& options, const Deadline& deadline) {
   const auto t0 = Clock::now();
   const std::vector<int> unreachable = requested.unreachable_cells();
-  const Deadline deadline = before_hand_over(given, Clock::now() - t0);
+  const Deadline work_until = before_hand_over(deadline, Clock::now() - t0);
   const std::optional<Problem> reduced = without_unreachable(requested, unreachable, options.unreachable);
   const Problem& problem = reduced ? *reduced : requested;
 
@@ -99,21 +99,21 @@ Plan plan(const Problem& requested, const PlanOptions& options, const Deadline& 
   // the time left, so that its paths and a search still fit before the
   // deadline.
   const bool compact_first = options.refine && !refine_searches_partition(problem, options);
-  out.partition = compact_first ? partition_balanced_voronoi(problem, a_third_of(deadline))
-                                : make_partition(problem, options, deadline);
+  out.partition = compact_first ? partition_balanced_voronoi(problem, a_third_of(work_until))
+                                : make_partition(problem, options, work_until);
   out.timings.partition_ms = ms_since(t0);
 
   // The compact split's paths are the refinement's to plan (its planners
   // cut each sub-area out of the map); a path stage over the whole map for
   // each robot would only be planned again.
   const auto t1 = Clock::now();
-  if (!compact_first) out.paths = plan_paths(problem, out.partition, options, deadline);
+  if (!compact_first) out.paths = plan_paths(problem, out.partition, options, work_until);
   out.timings.path_ms = ms_since(t1);
 
   RefineStats refined;
   if (options.refine) {
     const auto t2 = Clock::now();
-    out = refine(problem, out, options, deadline, &refined,
+    out = refine(problem, out, options, work_until, &refined,
                  compact_first ? GivenPartition::kCompact : GivenPartition::kPartitioner);
     out.timings.refine_ms = ms_since(t2);
   }
