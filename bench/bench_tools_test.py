@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""svg_chart.py, make_large.py and anytime_curve.py's series on small inputs."""
+"""svg_chart.py, make_large.py, make_variants.py and anytime_curve.py's series on small inputs."""
 
 import random
 import unittest
@@ -7,6 +7,7 @@ import xml.etree.ElementTree as ET
 
 import anytime_curve
 import make_large
+import make_variants
 import svg_chart
 
 SVG = "{http://www.w3.org/2000/svg}"
@@ -95,6 +96,25 @@ class LargeMaps(unittest.TestCase):
         self.assertEqual(starts, make_large.seeded_starts(grid, 40, random.Random(9)))
         self.assertEqual(len(set(starts)), 40)
         self.assertTrue(all(grid[r][c] == make_large.FREE for r, c in starts))
+
+
+class Variants(unittest.TestCase):
+    CELLS = ["." * 30 for _ in range(20)]
+
+    def test_a_holed_map_loses_a_fifth_or_more_and_keeps_one_region(self):
+        holed = make_variants.holed(self.CELLS, random.Random(4))
+        free = sum(row.count(".") for row in holed)
+        self.assertLessEqual(free, 600 - 120)
+        self.assertGreater(free, 300)
+        grid = [bytearray(row.encode()) for row in holed]
+        self.assertEqual(components(grid), 1)
+
+    def test_the_same_seed_gives_the_same_request_with_distinct_free_starts(self):
+        one = make_variants.request_of({}, self.CELLS, 12, random.Random("a/1"))
+        self.assertEqual(one, make_variants.request_of({}, self.CELLS, 12, random.Random("a/1")))
+        starts = [tuple(robot["start"]) for robot in one["robots"]]
+        self.assertEqual(len(set(starts)), 12)
+        self.assertTrue(all(self.CELLS[r][c] == "." for r, c in starts))
 
 
 if __name__ == "__main__":
