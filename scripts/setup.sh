@@ -72,9 +72,18 @@ install_packages() {
 }
 
 # npm ci is slow even when nothing changed, so it runs only when the manifest
-# or the lock file differs from what node_modules was installed from.
+# or the lock file differs from what node_modules was installed from. Each
+# folder is one test suite's tools: tests/web the browser tests, tests/contract
+# the OpenAPI lint and JSON Schema checks.
 install_node_packages() {
-  local dir=tests/web
+  local dir
+  for dir in tests/web tests/contract; do
+    install_node_folder "$dir"
+  done
+}
+
+install_node_folder() {
+  local dir=$1
   [ -f "$dir/package.json" ] || return 0
   local stamp="$dir/node_modules/.gridsweep-installed"
   local want

@@ -59,11 +59,11 @@ TEST_F(Routes, HealthAndReadiness) {
   auto health = client.Get("/healthz");
   ASSERT_TRUE(health);
   EXPECT_EQ(health->status, 200);
-  expect_schema(health->body, "Status");
+  expect_schema(health->body, "Health");
   auto ready = client.Get("/readyz");
   ASSERT_TRUE(ready);
   EXPECT_EQ(ready->status, 200);
-  expect_schema(ready->body, "Status");
+  expect_schema(ready->body, "Readiness");
 }
 
 TEST_F(Routes, SyncPlanIsAnsweredStoredAndListed) {
