@@ -1,6 +1,7 @@
 #include "server/config.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cstdlib>
 #include <filesystem>
@@ -57,6 +58,36 @@ std::vector<IntOption> int_options() {
   };
 }
 
+// An origin as a browser sends it: scheme://host[:port], nothing after.
+bool is_origin(const std::string& text) {
+  const std::size_t scheme_end = text.find("://");
+  if (scheme_end == std::string::npos || scheme_end == 0) return false;
+  const std::string scheme = text.substr(0, scheme_end);
+  const std::string host = text.substr(scheme_end + 3);
+  auto host_char = [](unsigned char ch) { return std::isalnum(ch) || ch == '.' || ch == '-' || ch == ':' || ch == '[' || ch == ']'; };
+  return (scheme == "http" || scheme == "https") && !host.empty() && std::all_of(host.begin(), host.end(), host_char);
+}
+
+std::optional<std::string> set_cors_origins(ServerConfig& config, const std::string& value) {
+  std::vector<std::string> origins;
+  std::size_t begin = 0;
+  while (begin <= value.size()) {
+    const std::size_t end = std::min(value.find(',', begin), value.size());
+    std::string origin = value.substr(begin, end - begin);
+    origin.erase(0, origin.find_first_not_of(' '));
+    origin.erase(origin.find_last_not_of(' ') + 1);
+    if (!origin.empty()) {
+      if (origin != "*" && !is_origin(origin)) {
+        return "takes origins such as https://fleet.example.com:8443 or *, comma-separated, got '" + origin + "'";
+      }
+      origins.push_back(origin);
+    }
+    begin = end + 1;
+  }
+  config.cors_origins = std::move(origins);
+  return std::nullopt;
+}
+
 std::vector<TextOption> text_options() {
   return {
       {"host",
@@ -86,6 +117,7 @@ std::vector<TextOption> text_options() {
            return "must be plain or json, got '" + v + "'";
          return std::nullopt;
        }},
+      {"cors-origins", set_cors_origins},
       {"behind-proxy",
        [](ServerConfig& c, const std::string& v) -> std::optional<std::string> {
          if (v == "1" || v == "true" || v == "yes")
@@ -225,7 +257,8 @@ std::string serve_usage() {
       "  --retention-count N    plans kept in the store (10000)\n"
       "  --retention-days N     days a plan is kept (30)\n"
       "  --log-format plain|json  access log format (plain)\n"
-      "  --behind-proxy         allow keep-alive: a proxy in front normalises requests\n";
+      "  --behind-proxy         allow keep-alive: a proxy in front normalises requests\n"
+      "  --cors-origins LIST    origins browser pages may call from, comma-separated, or * (none)\n";
   return text;
 }
 

@@ -36,6 +36,9 @@ struct ServerConfig {
   int retention_days = 30;
   LogFormat log_format = LogFormat::kPlain;
   bool behind_proxy = false;  ///< keep-alive only when a proxy normalises requests
+  /// Origins a browser page may call the API from (CORS); empty: none, the
+  /// default, as no header is then sent. "*" allows any origin.
+  std::vector<std::string> cors_origins;
 };
 
 /// Reads a variable of the environment; empty optional when unset.

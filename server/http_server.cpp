@@ -13,6 +13,8 @@
 
 #include "api/openapi.hpp"
 #include "api/request.hpp"
+#include "server/cors.hpp"
+#include "server/route_rules.hpp"
 #include "server/static_files.hpp"
 
 namespace gridsweep::server {
@@ -51,6 +53,12 @@ std::string log_safe(const std::string& text) {
 
 bool is_method_with_body(const std::string& method) {
   return method == "POST" || method == "PUT" || method == "PATCH";
+}
+
+/// A body the edge answers before reading is left on the socket.
+bool carries_body(const httplib::Request& req) {
+  const std::string length = req.get_header_value("Content-Length");
+  return !length.empty() && length != "0";
 }
 
 std::optional<std::uint64_t> parse_length(const std::string& text) {
@@ -149,11 +157,6 @@ std::optional<api::ErrorCode> code_for_status(int status) {
   }
 }
 
-void method_not_allowed(httplib::Response& res, const char* allow) {
-  res.set_header("Allow", allow);
-  reply_problem(res, make_problem(ErrorCode::kMethodNotAllowed, std::string("this route allows ") + allow));
-}
-
 }  // namespace
 
 void Listener::widen_backlog(int backlog) {
@@ -231,6 +234,8 @@ HttpService::HttpService(const ServerConfig& config, PlanService& plans, Metrics
 
 void HttpService::install_edge_handlers() {
   server_.set_pre_routing_handler([this](const auto& req, auto& res) { return screen(req, res); });
+  server_.set_expect_100_continue_handler(
+      [this](const auto& req, auto& res) { return expect_continue(req, res); });
   server_.set_logger([this](const auto& req, const auto& res) { log_access(req, res); });
   server_.set_exception_handler(
       [](const httplib::Request& req, httplib::Response& res, const std::exception_ptr& error) {
@@ -267,12 +272,51 @@ httplib::Server::HandlerResponse HttpService::screen(const httplib::Request& req
   // httplib slices any response by the client's Range header, and many
   // overlapping ranges multiply it; nothing here serves ranges.
   const_cast<httplib::Request&>(req).ranges.clear();
+  add_cors_headers(config_.cors_origins, req, res);
   if (auto problem = framing_problem(req, config_.max_body_bytes)) {
     if (config_.behind_proxy) res.set_header("Connection", "close");
     reply_problem(res, *problem, true);
     return httplib::Server::HandlerResponse::Handled;
   }
-  return httplib::Server::HandlerResponse::Unhandled;
+  return answer_by_route_rule(req, res) ? httplib::Server::HandlerResponse::Handled
+                                        : httplib::Server::HandlerResponse::Unhandled;
+}
+
+bool HttpService::answer_by_route_rule(const httplib::Request& req, httplib::Response& res) {
+  const RouteRule* rule = find_rule(route_label(req.path));
+  if (rule == nullptr) return false;
+  const std::string allow = allow_header(*rule);
+  if (req.method == "OPTIONS") {
+    res.set_header("Allow", allow);
+    add_preflight_headers(config_.cors_origins, req, allow, res);
+    res.status = 204;
+    return true;
+  }
+  const RouteRule::Method* method = find_method(*rule, req.method);
+  if (method == nullptr) {
+    res.set_header("Allow", allow);
+    reply_problem(res, make_problem(ErrorCode::kMethodNotAllowed, "this route allows " + allow),
+                  carries_body(req));
+    return true;
+  }
+  std::vector<std::string> names;
+  for (const auto& param : req.params) names.push_back(param.first);
+  if (auto fault = query_fault(*rule, *method, names)) {
+    reply_problem(res, make_problem(ErrorCode::kBadRequest, "the query is invalid", {{fault->path, fault->message}}),
+                  carries_body(req));
+    return true;
+  }
+  return false;
+}
+
+int HttpService::expect_continue(const httplib::Request& req, httplib::Response& res) {
+  // httplib asks before routing, so without this a client that waits for
+  // 100 Continue would send a body the edge then refuses unread. The same
+  // screening runs here; its answer replaces 100 Continue.
+  httplib::Response answer;
+  if (screen(req, answer) == httplib::Server::HandlerResponse::Unhandled) return 100;
+  res = std::move(answer);
+  return res.status;
 }
 
 void HttpService::install_routes() {
@@ -281,16 +325,8 @@ void HttpService::install_routes() {
   server_.Get("/v1/plans/([^/]+)", [this](const auto& req, auto& res) { get_plan(req, res); });
   server_.Delete("/v1/plans/([^/]+)", [this](const auto& req, auto& res) { delete_plan(req, res); });
   server_.Get("/v1/plans/([^/]+)/export", [this](const auto& req, auto& res) { export_plan(req, res); });
-  auto refuse_export = [](const auto&, auto& res) { method_not_allowed(res, "GET"); };
-  server_.Post("/v1/plans/([^/]+)/export", refuse_export).Put("/v1/plans/([^/]+)/export", refuse_export);
-  server_.Patch("/v1/plans/([^/]+)/export", refuse_export).Delete("/v1/plans/([^/]+)/export", refuse_export);
-  for (auto* route : {"/v1/plans"}) {
-    auto refuse = [](const auto&, auto& res) { method_not_allowed(res, "GET, POST"); };
-    server_.Put(route, refuse).Patch(route, refuse).Delete(route, refuse);
-  }
-  auto refuse_plan = [](const auto&, auto& res) { method_not_allowed(res, "GET, DELETE"); };
-  server_.Post("/v1/plans/([^/]+)", refuse_plan).Put("/v1/plans/([^/]+)", refuse_plan);
-  server_.Patch("/v1/plans/([^/]+)", refuse_plan);
+  // OPTIONS, wrong methods and bad queries are answered by the screening
+  // (route_rules.cpp), before any route below.
   server_.Get("/healthz", [](const auto&, auto& res) { reply_json(res, 200, R"({"status":"ok"})"); });
   server_.Get("/readyz", [this](const auto& req, auto& res) { get_readyz(req, res); });
   server_.Get("/metrics", [this](const auto&, auto& res) {
@@ -343,12 +379,6 @@ void HttpService::delete_plan(const httplib::Request& req, httplib::Response& re
 }
 
 void HttpService::export_plan(const httplib::Request& req, httplib::Response& res) {
-  for (const char* name : {"format", "max_nodes"}) {
-    if (req.get_param_value_count(name) > 1) {
-      return reply_problem(res, make_problem(ErrorCode::kBadRequest, "the export query is invalid",
-                                             {{std::string("/query/") + name, "must be given once"}}));
-    }
-  }
   auto param = [&req](const char* name) -> std::optional<std::string> {
     if (!req.has_param(name)) return std::nullopt;
     return req.get_param_value(name);

@@ -40,6 +40,10 @@ class HttpService {
   void install_routes();
   void install_edge_handlers();
   httplib::Server::HandlerResponse screen(const httplib::Request& req, httplib::Response& res);
+  /// OPTIONS, a method the route does not serve, a bad query; true when answered.
+  bool answer_by_route_rule(const httplib::Request& req, httplib::Response& res);
+  /// The status for `Expect: 100-continue`: 100, or the screening's answer.
+  int expect_continue(const httplib::Request& req, httplib::Response& res);
   void log_access(const httplib::Request& req, const httplib::Response& res);
 
   void post_plans(const httplib::Request& req, httplib::Response& res);

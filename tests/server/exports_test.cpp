@@ -144,7 +144,7 @@ TEST_F(Exports, OnlyGetIsAllowed) {
   const std::string id = stored_plan(small_plan_body());
   auto answer = server_.client().Post("/v1/plans/" + id + "/export?format=csv", "", "application/json");
   expect_problem(answer, 405);
-  EXPECT_EQ(answer->get_header_value("Allow"), "GET");
+  EXPECT_EQ(answer->get_header_value("Allow"), "GET, HEAD, OPTIONS");
 }
 
 TEST(ExportsWhileBusy, APlanThatIsNotDoneIs409) {

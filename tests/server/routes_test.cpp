@@ -158,7 +158,7 @@ TEST_F(Routes, ClientErrorsAreProblems) {
   expect_problem(client.Get("/no-such-file.html"), 404);
   auto put = client.Put("/v1/plans", "{}", "application/json");
   expect_problem(put, 405);
-  EXPECT_EQ(put->get_header_value("Allow"), "GET, POST");
+  EXPECT_EQ(put->get_header_value("Allow"), "GET, HEAD, POST, OPTIONS");
 }
 
 TEST(RoutesLimits, BodyBeyondTheLimitIs413) {

@@ -1,0 +1,73 @@
+#include "server/route_rules.hpp"
+
+#include <algorithm>
+#include <set>
+
+#include "api/json_pointer.hpp"
+#include "api/json_text.hpp"
+
+namespace gridsweep::server {
+namespace {
+
+const std::vector<RouteRule>& rules() {
+  static const std::vector<RouteRule> kRules{
+      {"/v1/plans", {{"GET", {"limit", "cursor", "status"}}, {"POST", {}}}},
+      {"/v1/plans/{id}", {{"GET", {}}, {"DELETE", {}}}},
+      {"/v1/plans/{id}/export", {{"GET", {"format", "max_nodes"}}}},
+      {"/healthz", {{"GET", {}}}},
+      {"/readyz", {{"GET", {}}}},
+      {"/metrics", {{"GET", {}}}},
+      {"/openapi.json", {{"GET", {}}}},
+      {"/", {{"GET", {}}}, true},
+      {"/{file}", {{"GET", {}}}, true},
+  };
+  return kRules;
+}
+
+std::string join_names(const std::vector<std::string_view>& names) {
+  std::string text;
+  for (std::string_view name : names) text += (text.empty() ? "" : ", ") + std::string(name);
+  return text;
+}
+
+}  // namespace
+
+const RouteRule* find_rule(std::string_view label) {
+  const auto& all = rules();
+  const auto it = std::find_if(all.begin(), all.end(), [&](const RouteRule& r) { return r.label == label; });
+  return it == all.end() ? nullptr : &*it;
+}
+
+std::string allow_header(const RouteRule& rule) {
+  std::string allow;
+  for (const auto& method : rule.methods) {
+    allow += std::string(method.name) + ", ";
+    if (method.name == "GET") allow += "HEAD, ";
+  }
+  return allow + "OPTIONS";
+}
+
+const RouteRule::Method* find_method(const RouteRule& rule, std::string_view method) {
+  const std::string_view served = method == "HEAD" ? "GET" : method;
+  const auto it = std::find_if(rule.methods.begin(), rule.methods.end(),
+                               [&](const RouteRule::Method& m) { return m.name == served; });
+  return it == rule.methods.end() ? nullptr : &*it;
+}
+
+std::optional<QueryFault> query_fault(const RouteRule& rule, const RouteRule::Method& method,
+                                      const std::vector<std::string>& names) {
+  if (rule.any_query) return std::nullopt;
+  std::set<std::string> seen;
+  for (const std::string& name : names) {
+    const std::string path = api::child("/query", api::echo_ascii(name));
+    if (std::find(method.query.begin(), method.query.end(), name) == method.query.end()) {
+      return QueryFault{path, method.query.empty() ? "is not a parameter: this route takes none"
+                                                   : "is not a parameter of this route (it takes " +
+                                                         join_names(method.query) + ")"};
+    }
+    if (!seen.insert(name).second) return QueryFault{path, "must be given once"};
+  }
+  return std::nullopt;
+}
+
+}  // namespace gridsweep::server
