@@ -200,7 +200,9 @@ void reply_problem(httplib::Response& res, const api::ProblemDetails& problem, b
   // httplib 0.11.4 keeps a connection open whatever the response says. A
   // content provider that reports failure once the whole body is written
   // makes it close the socket, so an unread body is never parsed as the
-  // next request.
+  // next request; the Listener lingers before it closes, so the client
+  // reads this answer first.
+  mark_body_unread();
   res.set_content_provider(body->size(), "application/problem+json",
                            [body](std::size_t offset, std::size_t length, httplib::DataSink& sink) {
                              sink.write(body->data() + offset, length);
@@ -299,9 +301,7 @@ bool HttpService::answer_by_route_rule(const httplib::Request& req, httplib::Res
                   carries_body(req));
     return true;
   }
-  std::vector<std::string> names;
-  for (const auto& param : req.params) names.push_back(param.first);
-  if (auto fault = query_fault(*rule, *method, names)) {
+  if (auto fault = query_fault(*rule, *method, query_names(req.target))) {
     reply_problem(res, make_problem(ErrorCode::kBadRequest, "the query is invalid", {{fault->path, fault->message}}),
                   carries_body(req));
     return true;

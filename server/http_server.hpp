@@ -17,12 +17,23 @@ class logger;
 
 namespace gridsweep::server {
 
-/// httplib's listener with the one thing its compiled defaults get wrong
-/// for us: a listen backlog of 5.
+/// httplib's listener with what its compiled defaults get wrong for us: a
+/// listen backlog of 5, and a close that can destroy an answer unread.
 class Listener : public httplib::Server {
  public:
   void widen_backlog(int backlog);
+
+ private:
+  /// httplib's connection loop, ending a connection whose request body was
+  /// left unread so that the client still reads the answer (connection.cpp).
+  bool process_and_close_socket(socket_t sock) override;
+  /// True when a request arrives before the keep-alive timeout or stop().
+  bool wait_for_request(int sock) const;
 };
+
+/// The answer being written leaves the request's body on the socket: the
+/// connection ends after it, lingering until the client has read it.
+void mark_body_unread();
 
 /// The HTTP edge: routes, request screening, access log and metrics.
 /// Handlers parse, validate, hand the plan to PlanService and serialise.

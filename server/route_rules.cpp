@@ -30,7 +30,44 @@ std::string join_names(const std::vector<std::string_view>& names) {
   return text;
 }
 
+int hex_digit(char ch) {
+  if (ch >= '0' && ch <= '9') return ch - '0';
+  if (ch >= 'a' && ch <= 'f') return ch - 'a' + 10;
+  if (ch >= 'A' && ch <= 'F') return ch - 'A' + 10;
+  return -1;
+}
+
+// Percent-decoding as in a form: %XX is a byte, '+' a space.
+std::string decoded(std::string_view text) {
+  std::string out;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if (text[i] == '+') {
+      out += ' ';
+    } else if (text[i] == '%' && i + 2 < text.size() && hex_digit(text[i + 1]) >= 0 && hex_digit(text[i + 2]) >= 0) {
+      out += static_cast<char>(hex_digit(text[i + 1]) * 16 + hex_digit(text[i + 2]));
+      i += 2;
+    } else {
+      out += text[i];
+    }
+  }
+  return out;
+}
+
 }  // namespace
+
+std::vector<std::string> query_names(std::string_view target) {
+  std::vector<std::string> names;
+  const std::size_t question = target.find('?');
+  if (question == std::string_view::npos) return names;
+  std::string_view query = target.substr(question + 1);
+  while (!query.empty()) {
+    const std::size_t amp = std::min(query.find('&'), query.size());
+    const std::string_view pair = query.substr(0, amp);
+    if (!pair.empty()) names.push_back(decoded(pair.substr(0, std::min(pair.find('='), pair.size()))));
+    query.remove_prefix(std::min(amp + 1, query.size()));
+  }
+  return names;
+}
 
 const RouteRule* find_rule(std::string_view label) {
   const auto& all = rules();

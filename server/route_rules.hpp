@@ -31,6 +31,10 @@ std::string allow_header(const RouteRule& rule);
 /// The rule's entry for `method` (HEAD is GET's); nullptr when not served.
 const RouteRule::Method* find_method(const RouteRule& rule, std::string_view method);
 
+/// The parameter names of a request target's query, decoded, one entry per
+/// occurrence in order (httplib's own parameters drop a repeated name=value).
+std::vector<std::string> query_names(std::string_view target);
+
 /// A query fault: the JSON Pointer (/query/NAME) and the sentence.
 struct QueryFault {
   std::string path;

@@ -19,4 +19,8 @@ if(NOT TARGET gridsweep)
 endif()
 add_test(NAME contract.answers
   COMMAND ${GRIDSWEEP_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/answers.test.mjs --gridsweep $<TARGET_FILE:gridsweep>)
-set_tests_properties(contract.answers PROPERTIES LABELS contract SKIP_RETURN_CODE 77 TIMEOUT 300)
+# Node's fetch, Python's urllib and curl read an early 413 (node and the
+# standard library only: it needs no npm package).
+add_test(NAME contract.clients
+  COMMAND ${GRIDSWEEP_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/clients.test.mjs --gridsweep $<TARGET_FILE:gridsweep>)
+set_tests_properties(contract.answers contract.clients PROPERTIES LABELS contract SKIP_RETURN_CODE 77 TIMEOUT 300)

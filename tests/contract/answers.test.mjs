@@ -153,6 +153,19 @@ test('refused requests are problem documents as declared', async () => {
   }
 });
 
+test('every route answers OPTIONS, a wrong method and a bad query as declared', async () => {
+  for (const route of Object.keys(document.paths)) {
+    const target = route.replace('{id}', '0123');
+    const options = await exchange('OPTIONS', target);
+    assert.equal(options.response.status, 204, `OPTIONS ${target}`);
+    const served = Object.keys(document.paths[route]).map((m) => m.toUpperCase());
+    const wrong = ['PUT', 'PATCH', 'POST', 'DELETE'].find((m) => !served.includes(m));
+    const refused = await exchange(wrong, target, ['PUT', 'PATCH', 'POST'].includes(wrong) ? { body: {} } : {});
+    assert.equal(refused.response.status, 405, `${wrong} ${target}`);
+    if (route !== '/') assert.equal((await exchange('GET', `${target}?unknown=1`)).response.status, 400, target);
+  }
+});
+
 test('the checks reached every route of the document', () => {
   const reached = new Set(checked.map((c) => c.split(' ')[1]));
   for (const route of Object.keys(document.paths)) assert.ok(reached.has(route), `no answer of ${route} was checked`);
