@@ -14,6 +14,7 @@
 #include "api/openapi.hpp"
 #include "api/request.hpp"
 #include "server/cors.hpp"
+#include "server/list_query.hpp"
 #include "server/route_rules.hpp"
 #include "server/static_files.hpp"
 
@@ -362,16 +363,13 @@ void HttpService::get_plan(const httplib::Request& req, httplib::Response& res) 
 }
 
 void HttpService::list_plans(const httplib::Request& req, httplib::Response& res) {
-  int limit = 20;
-  if (req.has_param("limit")) {
-    const std::string text = req.get_param_value("limit");
-    auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), limit);
-    if (ec != std::errc() || ptr != text.data() + text.size() || limit < 1 || limit > 1000) {
-      return reply_problem(res,
-                           make_problem(ErrorCode::kBadRequest, "limit must be an integer in [1, 1000]"));
-    }
-  }
-  reply(res, plans_.list(limit));
+  auto param = [&req](const char* name) -> std::optional<std::string> {
+    if (!req.has_param(name)) return std::nullopt;
+    return req.get_param_value(name);
+  };
+  auto filter = parse_list_query(param("limit"), param("cursor"), param("status"));
+  if (const auto* problem = std::get_if<api::ProblemDetails>(&filter)) return reply_problem(res, *problem);
+  reply(res, plans_.list(std::get<PlanFilter>(filter)));
 }
 
 void HttpService::delete_plan(const httplib::Request& req, httplib::Response& res) {

@@ -8,6 +8,7 @@
 
 #include "api/json_text.hpp"
 #include "api/stored_document.hpp"
+#include "server/list_query.hpp"
 #include "core/deadline.hpp"
 
 namespace gridsweep::server {
@@ -361,15 +362,17 @@ ServiceAnswer PlanService::export_plan(const std::string& id, const api::ExportQ
   return answer;
 }
 
-ServiceAnswer PlanService::list(int limit) {
+ServiceAnswer PlanService::list(const PlanFilter& filter) {
+  const PlanPage page = store_->page(filter);
   std::vector<std::string> plans;
-  for (const auto& row : store_->latest(limit)) {
+  for (const auto& row : page.plans) {
     plans.push_back(
         api::object_with_stored(plan_fields(row), {{"summary", row.summary}, {"error", row.error}}));
   }
+  nlohmann::ordered_json fields = nlohmann::ordered_json::object();
+  if (page.next) fields["next_cursor"] = cursor_text(*page.next);
   ServiceAnswer answer;
-  answer.body =
-      api::object_with_stored(nlohmann::ordered_json::object(), {{"plans", api::array_of_texts(plans)}});
+  answer.body = api::object_with_stored(fields, {{"plans", api::array_of_texts(plans)}});
   return answer;
 }
 

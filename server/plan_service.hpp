@@ -50,7 +50,8 @@ class PlanService {
   ServiceAnswer plan_now(api::PlanRequest request, std::string body);
   ServiceAnswer plan_later(api::PlanRequest request, std::string body);
   ServiceAnswer find(const std::string& id);
-  ServiceAnswer list(int limit);
+  /// A page of plans, newest first; next_cursor when more follow.
+  ServiceAnswer list(const PlanFilter& filter);
   ServiceAnswer remove(const std::string& id);
   /// A done plan rendered to a fleet format from its stored result; 404
   /// for an unknown id, 409 while it is queued or running or when it failed.

@@ -153,15 +153,29 @@ std::optional<StoredPlan> PlanStore::find(const std::string& id) {
   return read_row(stmt, true);
 }
 
-std::vector<StoredPlan> PlanStore::latest(int limit) {
+PlanPage PlanStore::page(const PlanFilter& filter) {
   std::lock_guard lock(mutex_);
+  // One plan more than the page holds tells whether another page follows.
   Statement stmt(db_,
-                 "SELECT id, status, submitted_ms, finished_ms, error, summary FROM plans"
-                 " ORDER BY submitted_ms DESC, rowid DESC LIMIT ?1");
-  stmt.bind(1, static_cast<std::int64_t>(limit));
-  std::vector<StoredPlan> plans;
-  while (stmt.step()) plans.push_back(read_row(stmt, false));
-  return plans;
+                 "SELECT id, status, submitted_ms, finished_ms, error, summary, rowid FROM plans"
+                 " WHERE (?1 = 0 OR (submitted_ms, rowid) < (?2, ?3)) AND (?4 = '' OR status = ?4)"
+                 " ORDER BY submitted_ms DESC, rowid DESC LIMIT ?5");
+  stmt.bind(1, static_cast<std::int64_t>(filter.after ? 1 : 0));
+  stmt.bind(2, filter.after ? filter.after->submitted_ms : 0);
+  stmt.bind(3, filter.after ? filter.after->rowid : 0);
+  stmt.bind(4, filter.status ? std::string(to_string(*filter.status)) : std::string());
+  stmt.bind(5, static_cast<std::int64_t>(filter.limit) + 1);
+  PlanPage page;
+  PageKey last;
+  while (stmt.step()) {
+    if (page.plans.size() == static_cast<std::size_t>(filter.limit)) {
+      page.next = last;
+      break;
+    }
+    page.plans.push_back(read_row(stmt, false));
+    last = {stmt.integer(2), stmt.integer(6)};
+  }
+  return page;
 }
 
 bool PlanStore::remove(const std::string& id) {

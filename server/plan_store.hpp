@@ -26,6 +26,28 @@ struct StoredPlan {
   std::string summary;            ///< the result without paths, for listings
 };
 
+/// Where a page of plans ends: the newest-first order is by submission
+/// time, then by insertion, so a page never skips or repeats a plan.
+struct PageKey {
+  std::int64_t submitted_ms = 0;
+  std::int64_t rowid = 0;
+};
+
+/// Which plans a listing wants: newest first, at most `limit`, after `after`
+/// (the key of the previous page's last plan), only `status` when given.
+struct PlanFilter {
+  int limit = 20;
+  std::optional<PageKey> after;
+  std::optional<PlanStatus> status;
+};
+
+/// One page of plans, without request and result; `next` is set when more
+/// plans follow.
+struct PlanPage {
+  std::vector<StoredPlan> plans;
+  std::optional<PageKey> next;
+};
+
 /// The SQLite plan store (WAL, synchronous=FULL): a row committed before a
 /// client hears of it survives a crash of the process or of the machine.
 class PlanStore {
@@ -41,8 +63,7 @@ class PlanStore {
   /// Sets a final status; false when the row is gone (deleted meanwhile).
   bool finish(const StoredPlan& plan);
   std::optional<StoredPlan> find(const std::string& id);
-  /// Newest first, without request and result.
-  std::vector<StoredPlan> latest(int limit);
+  PlanPage page(const PlanFilter& filter);
   bool remove(const std::string& id);
   /// Rows a dead process left running are queued again.
   void requeue_running();
