@@ -14,6 +14,7 @@
 #include "api/openapi.hpp"
 #include "api/request.hpp"
 #include "server/cors.hpp"
+#include "server/entity_tag.hpp"
 #include "server/list_query.hpp"
 #include "server/route_rules.hpp"
 #include "server/static_files.hpp"
@@ -132,7 +133,19 @@ void reply_json(httplib::Response& res, int status, const std::string& body) {
   res.set_content(body, "application/json");
 }
 
+/// An Idempotency-Key as clients send it: 1-255 visible ASCII characters,
+/// bare or as a quoted string (the IETF draft's sf-string form).
+std::optional<std::string> idempotency_key(const std::string& value) {
+  std::string key = value;
+  if (key.size() >= 2 && key.front() == '"' && key.back() == '"') key = key.substr(1, key.size() - 2);
+  const bool valid = !key.empty() && key.size() <= 255 &&
+                     std::all_of(key.begin(), key.end(), [](unsigned char ch) { return ch > 0x20 && ch < 0x7f; });
+  if (!valid) return std::nullopt;
+  return key;
+}
+
 void reply(httplib::Response& res, ServiceAnswer answer) {
+  if (answer.replayed) res.set_header("Idempotent-Replayed", "true");
   if (answer.problem) {
     if (answer.retry_after_s > 0) res.set_header("Retry-After", std::to_string(answer.retry_after_s));
     return reply_problem(res, *answer.problem);
@@ -344,6 +357,14 @@ void HttpService::post_plans(const httplib::Request& req, httplib::Response& res
     return reply_problem(
         res, make_problem(ErrorCode::kUnsupportedMediaType, "send the plan request as application/json"));
   }
+  std::optional<std::string> key;
+  if (req.has_header("Idempotency-Key")) {
+    key = idempotency_key(req.get_header_value("Idempotency-Key"));
+    if (!key || req.get_header_value_count("Idempotency-Key") != 1) {
+      return reply_problem(res, make_problem(ErrorCode::kBadRequest, "the Idempotency-Key header is invalid",
+                                             {{"/header/Idempotency-Key", "must be given once, 1 to 255 visible ASCII characters"}}));
+    }
+  }
   auto parsed = api::parse_plan_request(std::string_view(req.body), config_.limits);
   if (auto* problem = std::get_if<api::ProblemDetails>(&parsed)) {
     metrics_.count_plan(PlanOutcome::kInvalid);
@@ -351,15 +372,32 @@ void HttpService::post_plans(const httplib::Request& req, httplib::Response& res
   }
   auto& request = std::get<api::PlanRequest>(parsed);
   const bool async = wants_async(req);
-  ServiceAnswer answer =
-      async ? plans_.plan_later(std::move(request), req.body) : plans_.plan_now(std::move(request), req.body);
+  ServiceAnswer answer = key ? plans_.plan_with_key(*key, std::move(request), req.body, async)
+                         : async ? plans_.plan_later(std::move(request), req.body)
+                                 : plans_.plan_now(std::move(request), req.body);
   if (async) res.set_header("Preference-Applied", "respond-async");
   if (!answer.plan_id.empty()) res.set_header("Location", "/v1/plans/" + answer.plan_id);
   reply(res, std::move(answer));
 }
 
+namespace {
+
+/// Stored plans and exports carry an ETag; a client whose copy is current
+/// (If-None-Match) gets 304 without the body.
+bool not_modified(const httplib::Request& req, httplib::Response& res, const std::string& body) {
+  const std::string tag = entity_tag(body);
+  res.set_header("ETag", tag);
+  if (!req.has_header("If-None-Match") || !none_match_names(req.get_header_value("If-None-Match"), tag)) return false;
+  res.status = 304;
+  return true;
+}
+
+}  // namespace
+
 void HttpService::get_plan(const httplib::Request& req, httplib::Response& res) {
-  reply(res, plans_.find(req.matches[1]));
+  ServiceAnswer answer = plans_.find(req.matches[1]);
+  if (!answer.problem && not_modified(req, res, answer.body)) return;
+  reply(res, std::move(answer));
 }
 
 void HttpService::list_plans(const httplib::Request& req, httplib::Response& res) {
@@ -388,6 +426,7 @@ void HttpService::export_plan(const httplib::Request& req, httplib::Response& re
   // The file name is built from the stored id and our own format names,
   // never from the client's text, so it needs no escaping.
   res.set_header("Content-Disposition", "attachment; filename=\"" + answer.filename + "\"");
+  if (not_modified(req, res, answer.body)) return;
   res.status = 200;
   res.set_content(answer.body, answer.content_type);
 }

@@ -409,12 +409,78 @@ void PlanService::cancel_all(CancelReason reason) {
   for (auto& [id, job] : jobs_) job->cancel(reason);
 }
 
+namespace {
+
+constexpr std::int64_t kKeyLifetimeMs = 24LL * 3'600'000;
+
+}  // namespace
+
+ServiceAnswer PlanService::plan_with_key(const std::string& key, api::PlanRequest request, std::string body,
+                                         bool async) {
+  body = without_bom(std::move(body));
+  {
+    std::lock_guard lock(keys_mutex_);
+    if (keys_in_flight_.count(key) > 0) {
+      return problem_answer(api::ErrorCode::kConflict,
+                            "a request with this Idempotency-Key is still being planned; retry it later", 1);
+    }
+    if (auto earlier = replay(key, body, async)) return std::move(*earlier);
+    keys_in_flight_.insert(key);
+  }
+  ServiceAnswer answer = async ? plan_later(std::move(request), body) : plan_now(std::move(request), body);
+  std::lock_guard lock(keys_mutex_);
+  keys_in_flight_.erase(key);
+  // Only a plan that was stored or accepted binds the key: a refused or
+  // failed synchronous request may be retried with it.
+  if (!answer.problem && !answer.plan_id.empty()) store_->remember_key(key, answer.plan_id, now_epoch_ms());
+  return answer;
+}
+
+std::optional<ServiceAnswer> PlanService::replay(const std::string& key, const std::string& body, bool async) {
+  const auto plan_id = store_->plan_of_key(key, now_epoch_ms() - kKeyLifetimeMs);
+  if (!plan_id) return std::nullopt;
+  const auto row = store_->find(*plan_id);
+  if (!row) {
+    // The plan was deleted or pruned: the key is free again.
+    store_->forget_key(key);
+    return std::nullopt;
+  }
+  if (row->request != body) {
+    return problem_answer(api::ErrorCode::kInvalidRequest,
+                          "this Idempotency-Key was used for another request body in the last 24 hours; "
+                          "a new request needs a new key");
+  }
+  ServiceAnswer answer;
+  answer.plan_id = row->id;
+  answer.replayed = true;
+  if (async) {
+    answer.status = 202;
+    answer.body = nlohmann::ordered_json{
+        {"id", row->id}, {"status", to_string(row->status)}, {"submitted_at", format_timestamp(row->submitted_ms)}}
+                      .dump();
+    return answer;
+  }
+  if (row->status == PlanStatus::kDone) {
+    answer.body = row->result;
+    return answer;
+  }
+  ServiceAnswer pending = problem_answer(
+      api::ErrorCode::kConflict,
+      row->status == PlanStatus::kFailed
+          ? "the plan of this Idempotency-Key failed; its record at Location holds the error"
+          : "the plan of this Idempotency-Key is " + std::string(to_string(row->status)) + "; poll Location",
+      row->status == PlanStatus::kFailed ? 0 : 1);
+  pending.plan_id = row->id;
+  return pending;
+}
+
 void PlanService::maybe_prune() {
   // Pruning costs a scan, so it runs once every few dozen plans.
   if (++finished_since_prune_ % 64 != 0) return;
   try {
     store_->prune(config_.retention_count,
                   now_epoch_ms() - std::int64_t{config_.retention_days} * 86'400'000);
+    store_->forget_keys_before(now_epoch_ms() - kKeyLifetimeMs);
   } catch (const std::exception& e) {
     spdlog::warn("pruning the plan store failed: {}", e.what());
   }

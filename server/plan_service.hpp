@@ -9,6 +9,7 @@
 #include <optional>
 #include <string>
 #include <unordered_map>
+#include <unordered_set>
 
 #include "api/error.hpp"
 #include "api/export/export.hpp"
@@ -33,6 +34,7 @@ struct ServiceAnswer {
   std::optional<api::ProblemDetails> problem;
   std::string plan_id;    ///< set when a plan was stored or accepted
   int retry_after_s = 0;  ///< > 0 with 503
+  bool replayed = false;  ///< the answer of an earlier request with the same Idempotency-Key
 };
 
 /// The planning service behind the HTTP routes: it owns the pool and the
@@ -49,6 +51,10 @@ class PlanService {
 
   ServiceAnswer plan_now(api::PlanRequest request, std::string body);
   ServiceAnswer plan_later(api::PlanRequest request, std::string body);
+  /// plan_now or plan_later under an Idempotency-Key: a key first used in
+  /// the last 24 hours answers with its plan instead of planning again (422
+  /// when the body differs, 409 while that plan is still being made).
+  ServiceAnswer plan_with_key(const std::string& key, api::PlanRequest request, std::string body, bool async);
   ServiceAnswer find(const std::string& id);
   /// A page of plans, newest first; next_cursor when more follow.
   ServiceAnswer list(const PlanFilter& filter);
@@ -76,6 +82,7 @@ class PlanService {
   void forget(const std::string& id);
   void cancel_all(CancelReason reason);
   void maybe_prune();
+  std::optional<ServiceAnswer> replay(const std::string& key, const std::string& body, bool async);
 
   const ServerConfig config_;
   Metrics& metrics_;
@@ -86,6 +93,8 @@ class PlanService {
   std::atomic<std::uint64_t> finished_since_prune_{0};
   std::mutex jobs_mutex_;
   std::unordered_map<std::string, std::shared_ptr<Job>> jobs_;
+  std::mutex keys_mutex_;
+  std::unordered_set<std::string> keys_in_flight_;  ///< Idempotency-Keys whose first plan is not answered yet
 };
 
 /// RFC 3339 UTC with milliseconds: "2026-12-13T23:04:39.123Z".

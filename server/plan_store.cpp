@@ -99,6 +99,9 @@ PlanStore::PlanStore(const std::string& data_dir) {
       " finished_ms INTEGER NOT NULL DEFAULT 0, error TEXT NOT NULL DEFAULT '',"
       " summary TEXT NOT NULL DEFAULT '', request TEXT NOT NULL, result TEXT NOT NULL DEFAULT '')");
   exec("CREATE INDEX IF NOT EXISTS plans_by_time ON plans (submitted_ms DESC)");
+  exec(
+      "CREATE TABLE IF NOT EXISTS idempotency_keys ("
+      " key TEXT PRIMARY KEY, plan_id TEXT NOT NULL, created_ms INTEGER NOT NULL)");
 }
 
 PlanStore::~PlanStore() { sqlite3_close(db_); }
@@ -210,6 +213,32 @@ int PlanStore::prune(int max_count, std::int64_t oldest_ms) {
                      " (SELECT id FROM plans ORDER BY submitted_ms DESC, rowid DESC LIMIT ?1)");
   by_count.bind(1, static_cast<std::int64_t>(max_count)).step();
   return removed + by_count.changes();
+}
+
+void PlanStore::remember_key(const std::string& key, const std::string& plan_id, std::int64_t at_ms) {
+  std::lock_guard lock(mutex_);
+  Statement stmt(db_, "INSERT OR REPLACE INTO idempotency_keys (key, plan_id, created_ms) VALUES (?1, ?2, ?3)");
+  stmt.bind(1, key).bind(2, plan_id).bind(3, at_ms).step();
+}
+
+std::optional<std::string> PlanStore::plan_of_key(const std::string& key, std::int64_t since_ms) {
+  std::lock_guard lock(mutex_);
+  Statement stmt(db_, "SELECT plan_id FROM idempotency_keys WHERE key = ?1 AND created_ms >= ?2");
+  stmt.bind(1, key).bind(2, since_ms);
+  if (!stmt.step()) return std::nullopt;
+  return stmt.text(0);
+}
+
+void PlanStore::forget_key(const std::string& key) {
+  std::lock_guard lock(mutex_);
+  Statement stmt(db_, "DELETE FROM idempotency_keys WHERE key = ?1");
+  stmt.bind(1, key).step();
+}
+
+void PlanStore::forget_keys_before(std::int64_t oldest_ms) {
+  std::lock_guard lock(mutex_);
+  Statement stmt(db_, "DELETE FROM idempotency_keys WHERE created_ms < ?1");
+  stmt.bind(1, oldest_ms).step();
 }
 
 }  // namespace gridsweep::server

@@ -72,6 +72,14 @@ class PlanStore {
   /// Deletes finished rows beyond `max_count` or older than `oldest_ms`.
   int prune(int max_count, std::int64_t oldest_ms);
 
+  /// Idempotency keys: the plan a key was first used for, kept until
+  /// forget_keys_before drops it. A key already kept is not changed.
+  void remember_key(const std::string& key, const std::string& plan_id, std::int64_t at_ms);
+  /// The plan id of a key used at or after `since_ms`.
+  std::optional<std::string> plan_of_key(const std::string& key, std::int64_t since_ms);
+  void forget_key(const std::string& key);
+  void forget_keys_before(std::int64_t oldest_ms);
+
  private:
   void exec(const char* sql);
   sqlite3* db_ = nullptr;

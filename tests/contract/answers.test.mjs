@@ -153,6 +153,25 @@ test('refused requests are problem documents as declared', async () => {
   }
 });
 
+test('retries, pages and conditional requests are answered as declared', async () => {
+  const headers = { 'Idempotency-Key': 'contract-1' };
+  const first = await exchange('POST', '/v1/plans', { body: small(), headers });
+  assert.equal(first.response.status, 200);
+  const again = await exchange('POST', '/v1/plans', { body: small(), headers });
+  assert.equal(again.response.headers.get('idempotent-replayed'), 'true');
+  assert.equal((await exchange('POST', '/v1/plans', { body: small(), headers: { ...headers, Prefer: 'respond-async' } })).response.status, 202);
+  assert.equal((await exchange('POST', '/v1/plans', { body: { ...small(), options: { seed: 2 } }, headers })).response.status, 422);
+  assert.equal((await exchange('POST', '/v1/plans', { body: small(), headers: { 'Idempotency-Key': 'two words' } })).response.status, 400);
+  for (const target of [`/v1/plans/${first.json.id}`, `/v1/plans/${first.json.id}/export?format=vda5050`]) {
+    const full = await exchange('GET', target);
+    const tag = full.response.headers.get('etag');
+    assert.equal((await exchange('GET', target, { headers: { 'If-None-Match': tag } })).response.status, 304);
+  }
+  let page = await exchange('GET', '/v1/plans?limit=2&status=done');
+  while (page.json.next_cursor) page = await exchange('GET', `/v1/plans?limit=2&status=done&cursor=${page.json.next_cursor}`);
+  assert.equal((await exchange('GET', '/v1/plans?cursor=nope')).response.status, 400);
+});
+
 test('every route answers OPTIONS, a wrong method and a bad query as declared', async () => {
   for (const route of Object.keys(document.paths)) {
     const target = route.replace('{id}', '0123');

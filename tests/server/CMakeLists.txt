@@ -12,7 +12,8 @@ add_executable(server_tests
   hardening_test.cpp
   exports_test.cpp
   edge_rules_test.cpp
-  plan_list_test.cpp)
+  plan_list_test.cpp
+  retries_test.cpp)
 target_link_libraries(server_tests PRIVATE gridsweep_server gridsweep_test_support GTest::gtest_main gridsweep_warnings)
 if(TARGET gridsweep)
   add_dependencies(server_tests gridsweep)
