@@ -64,8 +64,11 @@ bool is_origin(const std::string& text) {
   if (scheme_end == std::string::npos || scheme_end == 0) return false;
   const std::string scheme = text.substr(0, scheme_end);
   const std::string host = text.substr(scheme_end + 3);
-  auto host_char = [](unsigned char ch) { return std::isalnum(ch) || ch == '.' || ch == '-' || ch == ':' || ch == '[' || ch == ']'; };
-  return (scheme == "http" || scheme == "https") && !host.empty() && std::all_of(host.begin(), host.end(), host_char);
+  auto host_char = [](unsigned char ch) {
+    return std::isalnum(ch) || ch == '.' || ch == '-' || ch == ':' || ch == '[' || ch == ']';
+  };
+  return (scheme == "http" || scheme == "https") && !host.empty() &&
+         std::all_of(host.begin(), host.end(), host_char);
 }
 
 std::optional<std::string> set_cors_origins(ServerConfig& config, const std::string& value) {
@@ -78,7 +81,8 @@ std::optional<std::string> set_cors_origins(ServerConfig& config, const std::str
     origin.erase(origin.find_last_not_of(' ') + 1);
     if (!origin.empty()) {
       if (origin != "*" && !is_origin(origin)) {
-        return "takes origins such as https://fleet.example.com:8443 or *, comma-separated, got '" + origin + "'";
+        return "takes origins such as https://fleet.example.com:8443 or *, comma-separated, got '" + origin +
+               "'";
       }
       origins.push_back(origin);
     }

@@ -25,14 +25,16 @@ void add_cors_headers(const std::vector<std::string>& allowed, const httplib::Re
   if (origin.empty()) return;
   res.set_header("Access-Control-Allow-Origin", origin);
   res.set_header("Access-Control-Expose-Headers",
-                 "Location, Retry-After, X-Request-Id, Preference-Applied, Content-Disposition, Allow, ETag, Idempotent-Replayed");
+                 "Location, Retry-After, X-Request-Id, Preference-Applied, Content-Disposition, Allow, ETag, "
+                 "Idempotent-Replayed");
 }
 
 void add_preflight_headers(const std::vector<std::string>& allowed, const httplib::Request& req,
                            const std::string& allow, httplib::Response& res) {
   if (allowed_origin(allowed, req).empty() || !req.has_header("Access-Control-Request-Method")) return;
   res.set_header("Access-Control-Allow-Methods", allow);
-  res.set_header("Access-Control-Allow-Headers", "Content-Type, Prefer, X-Request-Id, Idempotency-Key, If-None-Match");
+  res.set_header("Access-Control-Allow-Headers",
+                 "Content-Type, Prefer, X-Request-Id, Idempotency-Key, If-None-Match");
   res.set_header("Access-Control-Max-Age", "600");
 }
 

@@ -1,7 +1,7 @@
 #include "server/entity_tag.hpp"
 
-#include <cstdint>
 #include <fmt/format.h>
+#include <cstdint>
 
 namespace gridsweep::server {
 

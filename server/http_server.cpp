@@ -138,8 +138,9 @@ void reply_json(httplib::Response& res, int status, const std::string& body) {
 std::optional<std::string> idempotency_key(const std::string& value) {
   std::string key = value;
   if (key.size() >= 2 && key.front() == '"' && key.back() == '"') key = key.substr(1, key.size() - 2);
-  const bool valid = !key.empty() && key.size() <= 255 &&
-                     std::all_of(key.begin(), key.end(), [](unsigned char ch) { return ch > 0x20 && ch < 0x7f; });
+  const bool valid =
+      !key.empty() && key.size() <= 255 &&
+      std::all_of(key.begin(), key.end(), [](unsigned char ch) { return ch > 0x20 && ch < 0x7f; });
   if (!valid) return std::nullopt;
   return key;
 }
@@ -316,8 +317,9 @@ bool HttpService::answer_by_route_rule(const httplib::Request& req, httplib::Res
     return true;
   }
   if (auto fault = query_fault(*rule, *method, query_names(req.target))) {
-    reply_problem(res, make_problem(ErrorCode::kBadRequest, "the query is invalid", {{fault->path, fault->message}}),
-                  carries_body(req));
+    reply_problem(
+        res, make_problem(ErrorCode::kBadRequest, "the query is invalid", {{fault->path, fault->message}}),
+        carries_body(req));
     return true;
   }
   return false;
@@ -362,7 +364,8 @@ void HttpService::post_plans(const httplib::Request& req, httplib::Response& res
     key = idempotency_key(req.get_header_value("Idempotency-Key"));
     if (!key || req.get_header_value_count("Idempotency-Key") != 1) {
       return reply_problem(res, make_problem(ErrorCode::kBadRequest, "the Idempotency-Key header is invalid",
-                                             {{"/header/Idempotency-Key", "must be given once, 1 to 255 visible ASCII characters"}}));
+                                             {{"/header/Idempotency-Key",
+                                               "must be given once, 1 to 255 visible ASCII characters"}}));
     }
   }
   auto parsed = api::parse_plan_request(std::string_view(req.body), config_.limits);
@@ -372,7 +375,7 @@ void HttpService::post_plans(const httplib::Request& req, httplib::Response& res
   }
   auto& request = std::get<api::PlanRequest>(parsed);
   const bool async = wants_async(req);
-  ServiceAnswer answer = key ? plans_.plan_with_key(*key, std::move(request), req.body, async)
+  ServiceAnswer answer = key     ? plans_.plan_with_key(*key, std::move(request), req.body, async)
                          : async ? plans_.plan_later(std::move(request), req.body)
                                  : plans_.plan_now(std::move(request), req.body);
   if (async) res.set_header("Preference-Applied", "respond-async");
@@ -387,7 +390,8 @@ namespace {
 bool not_modified(const httplib::Request& req, httplib::Response& res, const std::string& body) {
   const std::string tag = entity_tag(body);
   res.set_header("ETag", tag);
-  if (!req.has_header("If-None-Match") || !none_match_names(req.get_header_value("If-None-Match"), tag)) return false;
+  if (!req.has_header("If-None-Match") || !none_match_names(req.get_header_value("If-None-Match"), tag))
+    return false;
   res.status = 304;
   return true;
 }

@@ -37,8 +37,8 @@ std::optional<PlanStatus> status_named(std::string_view text) {
 }  // namespace
 
 std::variant<PlanFilter, api::ProblemDetails> parse_list_query(const std::optional<std::string>& limit,
-                                                              const std::optional<std::string>& cursor,
-                                                              const std::optional<std::string>& status) {
+                                                               const std::optional<std::string>& cursor,
+                                                               const std::optional<std::string>& status) {
   PlanFilter filter;
   std::vector<api::FieldError> errors;
   if (limit) {
@@ -46,22 +46,27 @@ std::variant<PlanFilter, api::ProblemDetails> parse_list_query(const std::option
     if (n && *n >= 1 && *n <= kMaxLimit) {
       filter.limit = static_cast<int>(*n);
     } else {
-      errors.push_back({"/query/limit", "must be an integer in [1, 1000], got '" + api::echo_ascii(*limit) + "'"});
+      errors.push_back(
+          {"/query/limit", "must be an integer in [1, 1000], got '" + api::echo_ascii(*limit) + "'"});
     }
   }
   if (cursor) {
     filter.after = page_key(*cursor);
     if (!filter.after) {
-      errors.push_back({"/query/cursor", "must be a next_cursor of an earlier page, got '" + api::echo_ascii(*cursor) + "'"});
+      errors.push_back({"/query/cursor",
+                        "must be a next_cursor of an earlier page, got '" + api::echo_ascii(*cursor) + "'"});
     }
   }
   if (status) {
     filter.status = status_named(*status);
     if (!filter.status) {
-      errors.push_back({"/query/status", "must be queued, running, done or failed, got '" + api::echo_ascii(*status) + "'"});
+      errors.push_back({"/query/status",
+                        "must be queued, running, done or failed, got '" + api::echo_ascii(*status) + "'"});
     }
   }
-  if (!errors.empty()) return api::make_problem(api::ErrorCode::kBadRequest, "the plan list query is invalid", std::move(errors));
+  if (!errors.empty())
+    return api::make_problem(api::ErrorCode::kBadRequest, "the plan list query is invalid",
+                             std::move(errors));
   return filter;
 }
 

@@ -8,8 +8,8 @@
 
 #include "api/json_text.hpp"
 #include "api/stored_document.hpp"
-#include "server/list_query.hpp"
 #include "core/deadline.hpp"
+#include "server/list_query.hpp"
 
 namespace gridsweep::server {
 
@@ -420,7 +420,7 @@ ServiceAnswer PlanService::plan_with_key(const std::string& key, api::PlanReques
   body = without_bom(std::move(body));
   {
     std::lock_guard lock(keys_mutex_);
-    if (keys_in_flight_.count(key) > 0) {
+    if (keys_in_flight_.contains(key)) {
       return problem_answer(api::ErrorCode::kConflict,
                             "a request with this Idempotency-Key is still being planned; retry it later", 1);
     }
@@ -436,7 +436,8 @@ ServiceAnswer PlanService::plan_with_key(const std::string& key, api::PlanReques
   return answer;
 }
 
-std::optional<ServiceAnswer> PlanService::replay(const std::string& key, const std::string& body, bool async) {
+std::optional<ServiceAnswer> PlanService::replay(const std::string& key, const std::string& body,
+                                                 bool async) {
   const auto plan_id = store_->plan_of_key(key, now_epoch_ms() - kKeyLifetimeMs);
   if (!plan_id) return std::nullopt;
   const auto row = store_->find(*plan_id);
@@ -455,8 +456,9 @@ std::optional<ServiceAnswer> PlanService::replay(const std::string& key, const s
   answer.replayed = true;
   if (async) {
     answer.status = 202;
-    answer.body = nlohmann::ordered_json{
-        {"id", row->id}, {"status", to_string(row->status)}, {"submitted_at", format_timestamp(row->submitted_ms)}}
+    answer.body = nlohmann::ordered_json{{"id", row->id},
+                                         {"status", to_string(row->status)},
+                                         {"submitted_at", format_timestamp(row->submitted_ms)}}
                       .dump();
     return answer;
   }

@@ -217,7 +217,8 @@ int PlanStore::prune(int max_count, std::int64_t oldest_ms) {
 
 void PlanStore::remember_key(const std::string& key, const std::string& plan_id, std::int64_t at_ms) {
   std::lock_guard lock(mutex_);
-  Statement stmt(db_, "INSERT OR REPLACE INTO idempotency_keys (key, plan_id, created_ms) VALUES (?1, ?2, ?3)");
+  Statement stmt(db_,
+                 "INSERT OR REPLACE INTO idempotency_keys (key, plan_id, created_ms) VALUES (?1, ?2, ?3)");
   stmt.bind(1, key).bind(2, plan_id).bind(3, at_ms).step();
 }
 

@@ -3,10 +3,13 @@
 // from, and a real `gridsweep serve` on a free loopback port.
 import { spawn } from 'node:child_process';
 import fs from 'node:fs';
-import net from 'node:net';
 import os from 'node:os';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
+
+import { free_port, sleep, wait_until_up } from '../support/live_server.mjs';
+
+export { sleep };
 
 export const kHere = path.dirname(fileURLToPath(import.meta.url));
 export const kSourceDir = path.resolve(kHere, '..', '..');
@@ -26,8 +29,6 @@ export async function import_or_skip(name) {
     process.exit(77);
   }
 }
-
-export const sleep = (ms) => new Promise((resolve) => setTimeout(resolve, ms));
 
 export function read_document() {
   return JSON.parse(fs.readFileSync(kDocumentPath, 'utf8'));
@@ -136,31 +137,6 @@ export function answer_violations(document, validator, { method, route, status, 
   return problems;
 }
 
-export async function free_port() {
-  return new Promise((resolve, reject) => {
-    const server = net.createServer();
-    server.once('error', reject);
-    server.listen(0, '127.0.0.1', () => {
-      const { port } = server.address();
-      server.close(() => resolve(port));
-    });
-  });
-}
-
-async function wait_until_up(base_url, child) {
-  for (let attempt = 0; attempt < 300; ++attempt) {
-    if (child.exitCode !== null) throw new Error(`gridsweep serve exited with ${child.exitCode}`);
-    try {
-      const response = await fetch(`${base_url}/readyz`);
-      if (response.ok) return;
-    } catch {
-      // not listening yet
-    }
-    await sleep(100);
-  }
-  throw new Error(`gridsweep serve did not answer on ${base_url}`);
-}
-
 // `gridsweep serve` with a temporary data directory; `extra` are more flags.
 export async function start_server(binary, extra = []) {
   if (!binary) throw new Error('pass --gridsweep PATH');
@@ -172,7 +148,7 @@ export async function start_server(binary, extra = []) {
   let log = '';
   child.stderr.on('data', (chunk) => { log += chunk; });
   const base_url = `http://127.0.0.1:${port}`;
-  await wait_until_up(base_url, child);
+  await wait_until_up(base_url, child, '/readyz');
   return { base_url, port, child, data_dir, log: () => log };
 }
 

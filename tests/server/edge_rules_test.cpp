@@ -131,16 +131,18 @@ TEST_F(EdgeRules, TheViewerKeepsItsOwnQuery) {
 }
 
 TEST_F(EdgeRules, ExpectContinueGetsTheRejectionInstead) {
-  const std::string reply = raw_exchange(server_.port(),
-                                         "POST /v1/plans HTTP/1.1\r\nHost: t\r\nContent-Type: application/json\r\n"
-                                         "Content-Length: 999999999\r\nExpect: 100-continue\r\n\r\n");
+  const std::string reply =
+      raw_exchange(server_.port(),
+                   "POST /v1/plans HTTP/1.1\r\nHost: t\r\nContent-Type: application/json\r\n"
+                   "Content-Length: 999999999\r\nExpect: 100-continue\r\n\r\n");
   EXPECT_EQ(reply.rfind("HTTP/1.1 413", 0), 0U) << reply;
   EXPECT_EQ(reply.find("100 Continue"), std::string::npos) << reply;
   EXPECT_NE(reply.find("X-Request-Id: "), std::string::npos) << reply;
 
-  const std::string wrong = raw_exchange(server_.port(),
-                                         "PUT /v1/plans HTTP/1.1\r\nHost: t\r\nContent-Type: application/json\r\n"
-                                         "Content-Length: 2\r\nExpect: 100-continue\r\n\r\n");
+  const std::string wrong =
+      raw_exchange(server_.port(),
+                   "PUT /v1/plans HTTP/1.1\r\nHost: t\r\nContent-Type: application/json\r\n"
+                   "Content-Length: 2\r\nExpect: 100-continue\r\n\r\n");
   EXPECT_EQ(wrong.rfind("HTTP/1.1 405", 0), 0U) << wrong;
   EXPECT_NE(wrong.find("Allow: GET, HEAD, POST, OPTIONS"), std::string::npos) << wrong;
 }
@@ -148,9 +150,10 @@ TEST_F(EdgeRules, ExpectContinueGetsTheRejectionInstead) {
 TEST_F(EdgeRules, ExpectContinueOnAGoodRequestContinues) {
   const std::string body = small_plan_body();
   const std::string reply =
-      raw_exchange(server_.port(), "POST /v1/plans HTTP/1.1\r\nHost: t\r\nContent-Type: application/json\r\n"
-                                   "Content-Length: " +
-                                       std::to_string(body.size()) + "\r\nExpect: 100-continue\r\n\r\n" + body);
+      raw_exchange(server_.port(),
+                   "POST /v1/plans HTTP/1.1\r\nHost: t\r\nContent-Type: application/json\r\n"
+                   "Content-Length: " +
+                       std::to_string(body.size()) + "\r\nExpect: 100-continue\r\n\r\n" + body);
   EXPECT_EQ(reply.rfind("HTTP/1.1 100 Continue\r\n\r\nHTTP/1.1 200", 0), 0U) << reply.substr(0, 300);
 }
 
@@ -160,8 +163,9 @@ TEST_F(EdgeRules, ARefusedBodyDoesNotDestroyTheAnswer) {
   const std::size_t body_bytes = 16U << 20;
   int fd = open_socket(server_.port());
   ASSERT_GE(fd, 0);
-  const std::string head = "POST /v1/plans HTTP/1.1\r\nHost: t\r\nContent-Type: application/json\r\nContent-Length: " +
-                           std::to_string(body_bytes) + "\r\n\r\n";
+  const std::string head =
+      "POST /v1/plans HTTP/1.1\r\nHost: t\r\nContent-Type: application/json\r\nContent-Length: " +
+      std::to_string(body_bytes) + "\r\n\r\n";
   ASSERT_EQ(::send(fd, head.data(), head.size(), MSG_NOSIGNAL), static_cast<ssize_t>(head.size()));
   const std::string chunk(1U << 16, 'x');
   for (std::size_t sent = 0; sent < body_bytes; sent += chunk.size()) {
@@ -169,7 +173,8 @@ TEST_F(EdgeRules, ARefusedBodyDoesNotDestroyTheAnswer) {
   }
   std::string reply;
   char buffer[4096];
-  for (ssize_t got = 0; (got = ::recv(fd, buffer, sizeof buffer, 0)) > 0;) reply.append(buffer, static_cast<std::size_t>(got));
+  for (ssize_t got = 0; (got = ::recv(fd, buffer, sizeof buffer, 0)) > 0;)
+    reply.append(buffer, static_cast<std::size_t>(got));
   ::close(fd);
   EXPECT_EQ(reply.rfind("HTTP/1.1 413", 0), 0U) << reply.substr(0, 200);
   EXPECT_NE(reply.find("\"status\":413"), std::string::npos) << reply.substr(0, 400);
@@ -189,7 +194,8 @@ TEST(EdgeCors, AnAllowedOriginIsNamedAndAnotherIsNot) {
   ASSERT_TRUE(allowed);
   EXPECT_EQ(allowed->get_header_value("Access-Control-Allow-Origin"), "https://fleet.example.com");
   EXPECT_EQ(allowed->get_header_value("Vary"), "Origin");
-  EXPECT_NE(allowed->get_header_value("Access-Control-Expose-Headers").find("X-Request-Id"), std::string::npos);
+  EXPECT_NE(allowed->get_header_value("Access-Control-Expose-Headers").find("X-Request-Id"),
+            std::string::npos);
   auto other = client.Get("/healthz", {{"Origin", "https://elsewhere.example.com"}});
   ASSERT_TRUE(other);
   EXPECT_EQ(other->status, 200);
@@ -215,8 +221,9 @@ TEST(EdgeCors, APreflightLearnsTheMethodsAndHeaders) {
   EXPECT_EQ(preflight->get_header_value("Access-Control-Allow-Methods"), "GET, HEAD, POST, OPTIONS");
   EXPECT_NE(preflight->get_header_value("Access-Control-Allow-Headers").find("Prefer"), std::string::npos);
   EXPECT_FALSE(preflight->get_header_value("Access-Control-Max-Age").empty());
-  auto refused = send(client, "OPTIONS", "/v1/plans",
-                      {{"Origin", "https://elsewhere.example.com"}, {"Access-Control-Request-Method", "POST"}});
+  auto refused =
+      send(client, "OPTIONS", "/v1/plans",
+           {{"Origin", "https://elsewhere.example.com"}, {"Access-Control-Request-Method", "POST"}});
   ASSERT_TRUE(refused);
   EXPECT_EQ(refused->status, 204);
   EXPECT_FALSE(refused->has_header("Access-Control-Allow-Methods"));
@@ -243,7 +250,8 @@ TEST(EdgeCorsConfig, OriginsComeFromTheFlagOrTheEnvironment) {
   ASSERT_TRUE(std::holds_alternative<ServerConfig>(from_env));
   EXPECT_EQ(std::get<ServerConfig>(from_env).cors_origins, std::vector<std::string>{"*"});
   for (const char* bad : {"ftp://a.example", "https://a.example/path", "a.example", "https://"}) {
-    auto parsed = parse_serve_config({"--cors-origins", bad}, [](const std::string&) { return std::nullopt; });
+    auto parsed =
+        parse_serve_config({"--cors-origins", bad}, [](const std::string&) { return std::nullopt; });
     ASSERT_TRUE(std::holds_alternative<std::string>(parsed)) << bad;
     EXPECT_NE(std::get<std::string>(parsed).find("--cors-origins"), std::string::npos);
   }

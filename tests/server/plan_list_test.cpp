@@ -65,8 +65,8 @@ TEST_F(PlanList, StatusFilters) {
   auto invalid = server_.client().Post("/v1/plans", large_plan_body(120, 2, 1), "application/json");
   ASSERT_TRUE(invalid);
   ASSERT_EQ(invalid->status, 504) << invalid->body;
-  auto accepted = server_.client().Post("/v1/plans", {{"Prefer", "respond-async"}}, large_plan_body(120, 2, 1),
-                                        "application/json");
+  auto accepted = server_.client().Post("/v1/plans", {{"Prefer", "respond-async"}},
+                                        large_plan_body(120, 2, 1), "application/json");
   ASSERT_TRUE(accepted && accepted->status == 202);
   auto client = server_.client();
   wait_finished(client, json::parse(accepted->body)["id"]);
@@ -81,12 +81,12 @@ TEST_F(PlanList, StatusFilters) {
 
 TEST_F(PlanList, ABadQueryIs400AtItsParameter) {
   auto client = server_.client();
-  for (const auto& [target, pointer] : std::vector<std::pair<std::string, std::string>>{
-           {"/v1/plans?limit=0", "/query/limit"},
-           {"/v1/plans?limit=1001", "/query/limit"},
-           {"/v1/plans?cursor=abc", "/query/cursor"},
-           {"/v1/plans?cursor=12-", "/query/cursor"},
-           {"/v1/plans?status=lost", "/query/status"}}) {
+  for (const auto& [target, pointer] :
+       std::vector<std::pair<std::string, std::string>>{{"/v1/plans?limit=0", "/query/limit"},
+                                                        {"/v1/plans?limit=1001", "/query/limit"},
+                                                        {"/v1/plans?cursor=abc", "/query/cursor"},
+                                                        {"/v1/plans?cursor=12-", "/query/cursor"},
+                                                        {"/v1/plans?status=lost", "/query/status"}}) {
     auto answer = client.Get(target);
     ASSERT_TRUE(answer) << target;
     EXPECT_EQ(answer->status, 400) << target;

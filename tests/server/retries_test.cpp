@@ -124,12 +124,14 @@ TEST(RetriesAcrossServers, AKeyOutlivesARestart) {
     auto config = test_config(dir.path());
     {
       TestServer server(config);
-      auto first = server.client().Post("/v1/plans", {{"Idempotency-Key", "durable"}}, body, "application/json");
+      auto first =
+          server.client().Post("/v1/plans", {{"Idempotency-Key", "durable"}}, body, "application/json");
       ASSERT_EQ(first->status, 200);
       first_body = first->body;
     }
     TestServer restarted(config);
-    auto again = restarted.client().Post("/v1/plans", {{"Idempotency-Key", "durable"}}, body, "application/json");
+    auto again =
+        restarted.client().Post("/v1/plans", {{"Idempotency-Key", "durable"}}, body, "application/json");
     ASSERT_EQ(again->status, 200);
     EXPECT_EQ(again->body, first_body);
   }
@@ -139,7 +141,8 @@ TEST_F(Retries, StoredPlansAndExportsAre304WhenCurrent) {
   auto stored = post(small_plan_body(), {});
   ASSERT_EQ(stored->status, 200);
   const std::string location = stored->get_header_value("Location");
-  for (const std::string& target : {location, location + "/export?format=geojson", location + "/export?format=csv"}) {
+  for (const std::string& target :
+       {location, location + "/export?format=geojson", location + "/export?format=csv"}) {
     auto client = server_.client();
     auto full = client.Get(target);
     ASSERT_TRUE(full);
@@ -166,7 +169,8 @@ TEST(RetriesAcrossServers, ARecordsTagChangesWhenItsPlanFinishes) {
   HeldPlanner held;
   TempDir dir;
   TestServer server(test_config(dir.path()), held.planner());
-  auto accepted = server.client().Post("/v1/plans", {{"Prefer", "respond-async"}}, small_plan_body(), "application/json");
+  auto accepted =
+      server.client().Post("/v1/plans", {{"Prefer", "respond-async"}}, small_plan_body(), "application/json");
   ASSERT_EQ(accepted->status, 202);
   const std::string id = json::parse(accepted->body)["id"];
   ASSERT_TRUE(held.wait_started());

@@ -11,10 +11,11 @@ import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { spawn } from 'node:child_process';
 import fs from 'node:fs';
-import net from 'node:net';
 import os from 'node:os';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
+
+import { free_port, sleep, wait_until_up } from '../support/live_server.mjs';
 
 const kHere = path.dirname(fileURLToPath(import.meta.url));
 const kChromium = process.env.CHROMIUM_PATH || '/usr/bin/chromium';
@@ -71,35 +72,6 @@ if (!kBinary && !process.env.GRIDSWEEP_BASE_URL) {
 }
 
 // ---------------------------------------------------------------- server
-
-async function free_port() {
-  return new Promise((resolve, reject) => {
-    const server = net.createServer();
-    server.once('error', reject);
-    server.listen(0, '127.0.0.1', () => {
-      const { port } = server.address();
-      server.close(() => resolve(port));
-    });
-  });
-}
-
-const sleep = (ms) => new Promise((resolve) => setTimeout(resolve, ms));
-
-// Waits for the server to answer, bounded so that a server that never comes
-// up fails the run with its own output instead of hanging it.
-async function wait_until_up(base_url, server) {
-  for (let attempt = 0; attempt < 300; ++attempt) {
-    if (server && server.exitCode !== null) throw new Error(`gridsweep serve exited with ${server.exitCode}`);
-    try {
-      const response = await fetch(`${base_url}/healthz`);
-      if (response.ok) return;
-    } catch {
-      // not listening yet
-    }
-    await sleep(100);
-  }
-  throw new Error(`gridsweep serve did not answer on ${base_url}`);
-}
 
 async function start_server() {
   if (process.env.GRIDSWEEP_BASE_URL) return { base_url: process.env.GRIDSWEEP_BASE_URL, process: null };
