@@ -77,7 +77,7 @@ test('every route answers OPTIONS, 400 and 405, and every answer names X-Request
 
 test('the request schemas are as strict as the service: unknown fields are refused', () => {
   const schemas = document.components.schemas;
-  for (const name of ['PlanRequest', 'PlanOptions', 'DarpOptions', 'RobotRequest', 'CellsMap', 'WorldMap', 'OccupancyMap', 'ImageMap']) {
+  for (const name of ['PlanRequest', 'PlanOptions', 'DarpOptions', 'RobotRequest', 'CellsMap', 'OccupancyWorldMap', 'ImageWorldMap', 'OccupancyMap', 'ImageMap']) {
     assert.equal(schemas[name].additionalProperties, false, `${name} accepts unknown fields`);
   }
   for (const [name, option] of Object.entries(schemas.PlanOptions.properties)) {
