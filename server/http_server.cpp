@@ -145,6 +145,17 @@ std::optional<std::string> idempotency_key(const std::string& value) {
   return key;
 }
 
+/// The request's Idempotency-Key into `key` when it has one; the 400 when
+/// it is invalid or given twice.
+std::optional<api::ProblemDetails> read_idempotency_key(const httplib::Request& req,
+                                                        std::optional<std::string>& key) {
+  if (!req.has_header("Idempotency-Key")) return std::nullopt;
+  key = idempotency_key(req.get_header_value("Idempotency-Key"));
+  if (key && req.get_header_value_count("Idempotency-Key") == 1) return std::nullopt;
+  return make_problem(ErrorCode::kBadRequest, "the Idempotency-Key header is invalid",
+                      {{"/header/Idempotency-Key", "must be given once, 1 to 255 visible ASCII characters"}});
+}
+
 void reply(httplib::Response& res, ServiceAnswer answer) {
   if (answer.replayed) res.set_header("Idempotent-Replayed", "true");
   if (answer.problem) {
@@ -360,14 +371,7 @@ void HttpService::post_plans(const httplib::Request& req, httplib::Response& res
         res, make_problem(ErrorCode::kUnsupportedMediaType, "send the plan request as application/json"));
   }
   std::optional<std::string> key;
-  if (req.has_header("Idempotency-Key")) {
-    key = idempotency_key(req.get_header_value("Idempotency-Key"));
-    if (!key || req.get_header_value_count("Idempotency-Key") != 1) {
-      return reply_problem(res, make_problem(ErrorCode::kBadRequest, "the Idempotency-Key header is invalid",
-                                             {{"/header/Idempotency-Key",
-                                               "must be given once, 1 to 255 visible ASCII characters"}}));
-    }
-  }
+  if (auto problem = read_idempotency_key(req, key)) return reply_problem(res, *problem);
   auto parsed = api::parse_plan_request(std::string_view(req.body), config_.limits);
   if (auto* problem = std::get_if<api::ProblemDetails>(&parsed)) {
     metrics_.count_plan(PlanOutcome::kInvalid);
