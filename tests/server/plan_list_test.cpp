@@ -24,7 +24,7 @@ class PlanList : public ::testing::Test {
   json get(const std::string& target) {
     auto answer = server_.client().Get(target);
     EXPECT_TRUE(answer && answer->status == 200) << target << ": " << (answer ? answer->body : "no answer");
-    const json page = answer ? json::parse(answer->body) : json::object();
+    json page = answer ? json::parse(answer->body) : json::object();
     EXPECT_TRUE(schema_errors(page, "PlanList").empty()) << answer->body.substr(0, 300);
     return page;
   }
@@ -35,6 +35,7 @@ class PlanList : public ::testing::Test {
 
 TEST_F(PlanList, TheCursorWalksEveryPlanOnceNewestFirst) {
   std::vector<std::string> ids;
+  ids.reserve(7);
   for (int i = 0; i < 7; ++i) ids.push_back(stored_plan(small_plan_body()));
   std::vector<std::string> seen;
   std::string target = "/v1/plans?limit=3";

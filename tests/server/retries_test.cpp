@@ -15,7 +15,7 @@ class Retries : public ::testing::Test {
  protected:
   Retries() : server_(test_config(dir_.path())) {}
 
-  httplib::Result post(const std::string& body, httplib::Headers headers) {
+  httplib::Result post(const std::string& body, const httplib::Headers& headers) {
     return server_.client().Post("/v1/plans", headers, body, "application/json");
   }
 
