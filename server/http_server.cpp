@@ -13,6 +13,10 @@
 
 #include "api/openapi.hpp"
 #include "api/request.hpp"
+#include "server/cors.hpp"
+#include "server/entity_tag.hpp"
+#include "server/list_query.hpp"
+#include "server/route_rules.hpp"
 #include "server/static_files.hpp"
 
 namespace gridsweep::server {
@@ -51,6 +55,12 @@ std::string log_safe(const std::string& text) {
 
 bool is_method_with_body(const std::string& method) {
   return method == "POST" || method == "PUT" || method == "PATCH";
+}
+
+/// A body the edge answers before reading is left on the socket.
+bool carries_body(const httplib::Request& req) {
+  const std::string length = req.get_header_value("Content-Length");
+  return !length.empty() && length != "0";
 }
 
 std::optional<std::uint64_t> parse_length(const std::string& text) {
@@ -123,7 +133,31 @@ void reply_json(httplib::Response& res, int status, const std::string& body) {
   res.set_content(body, "application/json");
 }
 
+/// An Idempotency-Key as clients send it: 1-255 visible ASCII characters,
+/// bare or as a quoted string (the IETF draft's sf-string form).
+std::optional<std::string> idempotency_key(const std::string& value) {
+  std::string key = value;
+  if (key.size() >= 2 && key.front() == '"' && key.back() == '"') key = key.substr(1, key.size() - 2);
+  const bool valid =
+      !key.empty() && key.size() <= 255 &&
+      std::all_of(key.begin(), key.end(), [](unsigned char ch) { return ch > 0x20 && ch < 0x7f; });
+  if (!valid) return std::nullopt;
+  return key;
+}
+
+/// The request's Idempotency-Key into `key` when it has one; the 400 when
+/// it is invalid or given twice.
+std::optional<api::ProblemDetails> read_idempotency_key(const httplib::Request& req,
+                                                        std::optional<std::string>& key) {
+  if (!req.has_header("Idempotency-Key")) return std::nullopt;
+  key = idempotency_key(req.get_header_value("Idempotency-Key"));
+  if (key && req.get_header_value_count("Idempotency-Key") == 1) return std::nullopt;
+  return make_problem(ErrorCode::kBadRequest, "the Idempotency-Key header is invalid",
+                      {{"/header/Idempotency-Key", "must be given once, 1 to 255 visible ASCII characters"}});
+}
+
 void reply(httplib::Response& res, ServiceAnswer answer) {
+  if (answer.replayed) res.set_header("Idempotent-Replayed", "true");
   if (answer.problem) {
     if (answer.retry_after_s > 0) res.set_header("Retry-After", std::to_string(answer.retry_after_s));
     return reply_problem(res, *answer.problem);
@@ -147,11 +181,6 @@ std::optional<api::ErrorCode> code_for_status(int status) {
     case 503: return ErrorCode::kNotReady;
     default: return std::nullopt;
   }
-}
-
-void method_not_allowed(httplib::Response& res, const char* allow) {
-  res.set_header("Allow", allow);
-  reply_problem(res, make_problem(ErrorCode::kMethodNotAllowed, std::string("this route allows ") + allow));
 }
 
 }  // namespace
@@ -197,7 +226,9 @@ void reply_problem(httplib::Response& res, const api::ProblemDetails& problem, b
   // httplib 0.11.4 keeps a connection open whatever the response says. A
   // content provider that reports failure once the whole body is written
   // makes it close the socket, so an unread body is never parsed as the
-  // next request.
+  // next request; the Listener lingers before it closes, so the client
+  // reads this answer first.
+  mark_body_unread();
   res.set_content_provider(body->size(), "application/problem+json",
                            [body](std::size_t offset, std::size_t length, httplib::DataSink& sink) {
                              sink.write(body->data() + offset, length);
@@ -231,6 +262,8 @@ HttpService::HttpService(const ServerConfig& config, PlanService& plans, Metrics
 
 void HttpService::install_edge_handlers() {
   server_.set_pre_routing_handler([this](const auto& req, auto& res) { return screen(req, res); });
+  server_.set_expect_100_continue_handler(
+      [this](const auto& req, auto& res) { return expect_continue(req, res); });
   server_.set_logger([this](const auto& req, const auto& res) { log_access(req, res); });
   server_.set_exception_handler(
       [](const httplib::Request& req, httplib::Response& res, const std::exception_ptr& error) {
@@ -267,12 +300,50 @@ httplib::Server::HandlerResponse HttpService::screen(const httplib::Request& req
   // httplib slices any response by the client's Range header, and many
   // overlapping ranges multiply it; nothing here serves ranges.
   const_cast<httplib::Request&>(req).ranges.clear();
+  add_cors_headers(config_.cors_origins, req, res);
   if (auto problem = framing_problem(req, config_.max_body_bytes)) {
     if (config_.behind_proxy) res.set_header("Connection", "close");
     reply_problem(res, *problem, true);
     return httplib::Server::HandlerResponse::Handled;
   }
-  return httplib::Server::HandlerResponse::Unhandled;
+  return answer_by_route_rule(req, res) ? httplib::Server::HandlerResponse::Handled
+                                        : httplib::Server::HandlerResponse::Unhandled;
+}
+
+bool HttpService::answer_by_route_rule(const httplib::Request& req, httplib::Response& res) {
+  const RouteRule* rule = find_rule(route_label(req.path));
+  if (rule == nullptr) return false;
+  const std::string allow = allow_header(*rule);
+  if (req.method == "OPTIONS") {
+    res.set_header("Allow", allow);
+    add_preflight_headers(config_.cors_origins, req, allow, res);
+    res.status = 204;
+    return true;
+  }
+  const RouteRule::Method* method = find_method(*rule, req.method);
+  if (method == nullptr) {
+    res.set_header("Allow", allow);
+    reply_problem(res, make_problem(ErrorCode::kMethodNotAllowed, "this route allows " + allow),
+                  carries_body(req));
+    return true;
+  }
+  if (auto fault = query_fault(*rule, *method, query_names(req.target))) {
+    reply_problem(
+        res, make_problem(ErrorCode::kBadRequest, "the query is invalid", {{fault->path, fault->message}}),
+        carries_body(req));
+    return true;
+  }
+  return false;
+}
+
+int HttpService::expect_continue(const httplib::Request& req, httplib::Response& res) {
+  // httplib asks before routing, so without this a client that waits for
+  // 100 Continue would send a body the edge then refuses unread. The same
+  // screening runs here; its answer replaces 100 Continue.
+  httplib::Response answer;
+  if (screen(req, answer) == httplib::Server::HandlerResponse::Unhandled) return 100;
+  res = std::move(answer);
+  return res.status;
 }
 
 void HttpService::install_routes() {
@@ -281,16 +352,8 @@ void HttpService::install_routes() {
   server_.Get("/v1/plans/([^/]+)", [this](const auto& req, auto& res) { get_plan(req, res); });
   server_.Delete("/v1/plans/([^/]+)", [this](const auto& req, auto& res) { delete_plan(req, res); });
   server_.Get("/v1/plans/([^/]+)/export", [this](const auto& req, auto& res) { export_plan(req, res); });
-  auto refuse_export = [](const auto&, auto& res) { method_not_allowed(res, "GET"); };
-  server_.Post("/v1/plans/([^/]+)/export", refuse_export).Put("/v1/plans/([^/]+)/export", refuse_export);
-  server_.Patch("/v1/plans/([^/]+)/export", refuse_export).Delete("/v1/plans/([^/]+)/export", refuse_export);
-  for (auto* route : {"/v1/plans"}) {
-    auto refuse = [](const auto&, auto& res) { method_not_allowed(res, "GET, POST"); };
-    server_.Put(route, refuse).Patch(route, refuse).Delete(route, refuse);
-  }
-  auto refuse_plan = [](const auto&, auto& res) { method_not_allowed(res, "GET, DELETE"); };
-  server_.Post("/v1/plans/([^/]+)", refuse_plan).Put("/v1/plans/([^/]+)", refuse_plan);
-  server_.Patch("/v1/plans/([^/]+)", refuse_plan);
+  // OPTIONS, wrong methods and bad queries are answered by the screening
+  // (route_rules.cpp), before any route below.
   server_.Get("/healthz", [](const auto&, auto& res) { reply_json(res, 200, R"({"status":"ok"})"); });
   server_.Get("/readyz", [this](const auto& req, auto& res) { get_readyz(req, res); });
   server_.Get("/metrics", [this](const auto&, auto& res) {
@@ -307,6 +370,8 @@ void HttpService::post_plans(const httplib::Request& req, httplib::Response& res
     return reply_problem(
         res, make_problem(ErrorCode::kUnsupportedMediaType, "send the plan request as application/json"));
   }
+  std::optional<std::string> key;
+  if (auto problem = read_idempotency_key(req, key)) return reply_problem(res, *problem);
   auto parsed = api::parse_plan_request(std::string_view(req.body), config_.limits);
   if (auto* problem = std::get_if<api::ProblemDetails>(&parsed)) {
     metrics_.count_plan(PlanOutcome::kInvalid);
@@ -314,28 +379,43 @@ void HttpService::post_plans(const httplib::Request& req, httplib::Response& res
   }
   auto& request = std::get<api::PlanRequest>(parsed);
   const bool async = wants_async(req);
-  ServiceAnswer answer =
-      async ? plans_.plan_later(std::move(request), req.body) : plans_.plan_now(std::move(request), req.body);
+  ServiceAnswer answer = key     ? plans_.plan_with_key(*key, std::move(request), req.body, async)
+                         : async ? plans_.plan_later(std::move(request), req.body)
+                                 : plans_.plan_now(std::move(request), req.body);
   if (async) res.set_header("Preference-Applied", "respond-async");
   if (!answer.plan_id.empty()) res.set_header("Location", "/v1/plans/" + answer.plan_id);
   reply(res, std::move(answer));
 }
 
+namespace {
+
+/// Stored plans and exports carry an ETag; a client whose copy is current
+/// (If-None-Match) gets 304 without the body.
+bool not_modified(const httplib::Request& req, httplib::Response& res, const std::string& body) {
+  const std::string tag = entity_tag(body);
+  res.set_header("ETag", tag);
+  if (!req.has_header("If-None-Match") || !none_match_names(req.get_header_value("If-None-Match"), tag))
+    return false;
+  res.status = 304;
+  return true;
+}
+
+}  // namespace
+
 void HttpService::get_plan(const httplib::Request& req, httplib::Response& res) {
-  reply(res, plans_.find(req.matches[1]));
+  ServiceAnswer answer = plans_.find(req.matches[1]);
+  if (!answer.problem && not_modified(req, res, answer.body)) return;
+  reply(res, std::move(answer));
 }
 
 void HttpService::list_plans(const httplib::Request& req, httplib::Response& res) {
-  int limit = 20;
-  if (req.has_param("limit")) {
-    const std::string text = req.get_param_value("limit");
-    auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), limit);
-    if (ec != std::errc() || ptr != text.data() + text.size() || limit < 1 || limit > 1000) {
-      return reply_problem(res,
-                           make_problem(ErrorCode::kBadRequest, "limit must be an integer in [1, 1000]"));
-    }
-  }
-  reply(res, plans_.list(limit));
+  auto param = [&req](const char* name) -> std::optional<std::string> {
+    if (!req.has_param(name)) return std::nullopt;
+    return req.get_param_value(name);
+  };
+  auto filter = parse_list_query(param("limit"), param("cursor"), param("status"));
+  if (const auto* problem = std::get_if<api::ProblemDetails>(&filter)) return reply_problem(res, *problem);
+  reply(res, plans_.list(std::get<PlanFilter>(filter)));
 }
 
 void HttpService::delete_plan(const httplib::Request& req, httplib::Response& res) {
@@ -343,12 +423,6 @@ void HttpService::delete_plan(const httplib::Request& req, httplib::Response& re
 }
 
 void HttpService::export_plan(const httplib::Request& req, httplib::Response& res) {
-  for (const char* name : {"format", "max_nodes"}) {
-    if (req.get_param_value_count(name) > 1) {
-      return reply_problem(res, make_problem(ErrorCode::kBadRequest, "the export query is invalid",
-                                             {{std::string("/query/") + name, "must be given once"}}));
-    }
-  }
   auto param = [&req](const char* name) -> std::optional<std::string> {
     if (!req.has_param(name)) return std::nullopt;
     return req.get_param_value(name);
@@ -360,6 +434,7 @@ void HttpService::export_plan(const httplib::Request& req, httplib::Response& re
   // The file name is built from the stored id and our own format names,
   // never from the client's text, so it needs no escaping.
   res.set_header("Content-Disposition", "attachment; filename=\"" + answer.filename + "\"");
+  if (not_modified(req, res, answer.body)) return;
   res.status = 200;
   res.set_content(answer.body, answer.content_type);
 }
