@@ -16,13 +16,28 @@ int turn_between(Cell a, Cell b) {
   return 1;
 }
 
-/// Largest BFS distance over free cells from any reachable cell to its
-/// nearest start; unreachable cells are not counted.
+/// Largest BFS distance over free cells from any reachable cell to cover
+/// to its nearest start; unreachable cells are not counted.
 int farthest_from_starts(const Problem& problem) {
   BreadthFirst search(problem.grid());
-  // Cells are reached in order of distance: the last is a farthest one.
+  // Cells are reached in order of distance: the last to cover is a farthest one.
   const std::vector<int>& order = search.search(problem.start_indices());
-  return search.distance(order.back());
+  for (auto it = order.rbegin(); it != order.rend(); ++it) {
+    if (problem.to_cover(*it)) return search.distance(*it);
+  }
+  return 0;
+}
+
+/// Cells to cover in each robot's sub-area.
+std::vector<int> cover_sizes(const Problem& problem, const Partition& partition) {
+  const int n = problem.robot_count();
+  if (problem.covers_every_free_cell()) return partition.area_sizes(n);
+  std::vector<int> sizes(static_cast<std::size_t>(n), 0);
+  for (int i = 0; i < problem.grid().size(); ++i) {
+    const int owner = partition.owner_of(i);
+    if (owner >= 0 && owner < n && problem.to_cover(i)) ++sizes[static_cast<std::size_t>(owner)];
+  }
+  return sizes;
 }
 
 }  // namespace
@@ -37,7 +52,7 @@ int count_turns(const CoveragePath& path) {
 }
 
 int lower_bound(const Problem& problem) {
-  const int reachable = problem.grid().free_count() - static_cast<int>(problem.unreachable_cells().size());
+  const int reachable = problem.cover_count() - static_cast<int>(problem.unreachable_cells().size());
   const int n = problem.robot_count();
   const int share = (reachable + n - 1) / n;
   return std::max(share, 1 + farthest_from_starts(problem));
@@ -45,7 +60,7 @@ int lower_bound(const Problem& problem) {
 
 void compute_metrics(const Problem& problem, Plan& plan) {
   const int n = problem.robot_count();
-  const std::vector<int> sizes = plan.partition.area_sizes(n);
+  const std::vector<int> sizes = cover_sizes(problem, plan.partition);
   plan.robots.assign(static_cast<std::size_t>(n), {});
   Metrics& m = plan.metrics;
   m.robots = n;

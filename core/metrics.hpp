@@ -12,8 +12,9 @@ namespace gridsweep {
 /// Changes of direction along a path: 1 per 90-degree turn, 2 per reversal.
 int count_turns(const CoveragePath& path);
 
-/// max(ceil(free / robots), 1 + largest BFS distance from a free cell to
-/// its nearest start), over the free cells reachable from some start.
+/// max(ceil(to cover / robots), 1 + largest BFS distance from a cell to
+/// cover to its nearest start), over the cells to cover reachable from some
+/// start; distances run through every free cell.
 int lower_bound(const Problem& problem);
 
 /// Fills plan.robots and plan.metrics from plan.partition and plan.paths.

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <optional>
 
+#include "core/coverage/cover_only.hpp"
 #include "core/coverage/istc.hpp"
 #include "core/metrics.hpp"
 #include "core/partition/balanced_voronoi.hpp"
@@ -55,28 +56,28 @@ std::vector<CoveragePath> plan_paths(const Problem& problem, const Partition& pa
   return paths;
 }
 
-/// Unreachable free cells become obstacles when the client said to ignore
-/// them, so that every stage after this sees a fully reachable problem.
+/// Unreachable cells to cover become obstacles when the client said to
+/// ignore them, and so do unreachable cells that need no cover (no robot
+/// could go there, and none has to), so that every stage after this sees a
+/// fully reachable problem.
 std::optional<Problem> without_unreachable(const Problem& problem, const std::vector<int>& unreachable,
                                            UnreachablePolicy policy) {
-  if (unreachable.empty()) return std::nullopt;
-  switch (policy) {
-    case UnreachablePolicy::kReject:
-      throw UnreachableCells(unreachable.size(), problem.grid().cell(unreachable.front()));
-    case UnreachablePolicy::kIgnore:
-      return Problem(problem.grid().with_blocked(unreachable), problem.robots());
-  }
-  return std::nullopt;
+  std::vector<int> skipped = problem.unreachable_skipped_cells();
+  if (unreachable.empty() && skipped.empty()) return std::nullopt;
+  if (!unreachable.empty() && policy == UnreachablePolicy::kReject)
+    throw UnreachableCells(unreachable.size(), problem.grid().cell(unreachable.front()));
+  skipped.insert(skipped.end(), unreachable.begin(), unreachable.end());
+  return Problem(problem.grid().with_blocked(skipped), problem.robots(), problem.no_cover());
 }
 
 }  // namespace
 
-Plan plan(const Problem& requested, const PlanOptions& options, const Deadline& deadline) {
-  const auto t0 = Clock::now();
-  const std::vector<int> unreachable = requested.unreachable_cells();
-  const std::optional<Problem> reduced = without_unreachable(requested, unreachable, options.unreachable);
-  const Problem& problem = reduced ? *reduced : requested;
+namespace {
 
+/// The partition, paths and refinement of a problem whose free cells are
+/// all to cover.
+Plan plan_every_free_cell(const Problem& problem, const PlanOptions& options, const Deadline& deadline,
+                          Clock::time_point t0) {
   Plan out;
   out.options = options;
   // A refinement that will search its compact split alone (large maps)
@@ -103,13 +104,38 @@ Plan plan(const Problem& requested, const PlanOptions& options, const Deadline& 
                  compact_first ? GivenPartition::kCompact : GivenPartition::kPartitioner);
     out.timings.refine_ms = ms_since(t2);
   }
-
-  compute_metrics(problem, out);
   out.metrics.compact_first = compact_first;
   if (options.refine) {
     out.metrics.refine_stopped_by = refined.stopped_by;
     out.metrics.refine_iterations_run = refined.iterations;
   }
+  return out;
+}
+
+}  // namespace
+
+Plan plan(const Problem& requested, const PlanOptions& options, const Deadline& deadline) {
+  const auto t0 = Clock::now();
+  const std::vector<int> unreachable = requested.unreachable_cells();
+  const std::optional<Problem> reduced = without_unreachable(requested, unreachable, options.unreachable);
+  const Problem& problem = reduced ? *reduced : requested;
+
+  // Cells that need no cover are still passable: the stages share out and
+  // cover every free cell, and the paths are then cut down to the cells to
+  // cover (fit_to_cover). The refinement thus balances paths over all free
+  // cells, not only the cells to cover; see docs/decisions/0019.
+  Plan out;
+  if (problem.covers_every_free_cell()) {
+    out = plan_every_free_cell(problem, options, deadline, t0);
+  } else {
+    const Problem passable(problem.grid(), problem.robots());
+    out = plan_every_free_cell(passable, options, deadline, t0);
+    const auto t1 = Clock::now();
+    fit_to_cover(problem, out.partition, out.paths);
+    out.timings.path_ms += ms_since(t1);
+  }
+
+  compute_metrics(problem, out);
   out.metrics.unreachable_cells = static_cast<int>(unreachable.size());
   const std::vector<Violation> violations = validate(problem, out);
   if (!violations.empty()) {

@@ -48,8 +48,10 @@ class Checker {
       const std::string where = to_string(grid.cell(i));
       if (!grid.is_free(i) && owner != kNoOwner) {
         fail("obstacle-unowned", "obstacle " + where + " is assigned to robot '" + id(owner) + "'");
-      } else if (grid.is_free(i) && (owner < 0 || owner >= problem_.robot_count())) {
-        fail("cell-owned", "free cell " + where + " has no owner");
+      } else if (owner >= problem_.robot_count() || owner < kNoOwner ||
+                 (owner == kNoOwner && problem_.to_cover(i))) {
+        // A free cell that needs no cover may be in nobody's sub-area.
+        fail("cell-owned", "cell to cover " + where + " has no owner");
       }
     }
   }
@@ -110,8 +112,8 @@ class Checker {
     }
     int missed = 0;
     for (int i = 0; i < grid.size(); ++i) {
-      if (grid.is_free(i) && !covered[static_cast<std::size_t>(i)] && missed++ < 5) {
-        fail("full-coverage", "free cell " + to_string(grid.cell(i)) + " is on no path");
+      if (problem_.to_cover(i) && !covered[static_cast<std::size_t>(i)] && missed++ < 5) {
+        fail("full-coverage", "cell to cover " + to_string(grid.cell(i)) + " is on no path");
       }
     }
   }
