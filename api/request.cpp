@@ -9,6 +9,7 @@
 #include "api/request/map.hpp"
 #include "api/request/options.hpp"
 #include "api/request/robots.hpp"
+#include "api/request/zones.hpp"
 
 namespace gridsweep::api {
 
@@ -25,6 +26,7 @@ using request::ParsedMap;
 using request::ParsedOptions;
 using request::ParsedRobots;
 using request::reject_unknown_fields;
+using request::Zone;
 
 constexpr std::size_t kUnreachableExamples = 5;
 
@@ -43,6 +45,21 @@ void check_reachability(const Problem& problem, bool world, Errors& errors) {
   errors.add("/map", std::to_string(unreachable.size()) + (one ? " free cell cannot" : " free cells cannot") +
                          " be reached from any robot start" + (one ? ": " : ", e.g. ") + join(examples) +
                          remedy + ", or set options.unreachable to \"ignore\"");
+}
+
+/// The zones of /map; none when a no-go zone covers a start, the one fault
+/// that leaves no problem to build.
+std::optional<std::vector<Zone>> map_zones(const json& body, const Grid& grid,
+                                           const std::optional<MapFrame>& frame,
+                                           const std::vector<Robot>& robots, Errors& errors) {
+  const json& map = body.at("map");
+  const auto it = map.find("zones");
+  if (it == map.end()) return std::vector<Zone>{};
+  std::vector<Zone> zones = request::parse_zones(*it, "/map/zones", grid, frame, errors);
+  std::vector<Cell> starts;
+  for (const Robot& robot : robots) starts.push_back(robot.start);
+  if (!request::check_zones_clear(zones, grid, robots, starts, "start", errors)) return std::nullopt;
+  return zones;
 }
 
 ProblemDetails invalid_request(Errors& errors) {
@@ -83,7 +100,9 @@ ParseResult parse_plan_request(const json& body, const RequestLimits& limits) {
       parse_options(options_it == body.end() ? nullptr : &*options_it, limits, errors);
 
   if (!map.grid || robots.robots.empty()) return invalid_request(errors);
-  Problem problem(std::move(*map.grid), std::move(robots.robots));
+  const auto zones = map_zones(body, *map.grid, map.frame, robots.robots, errors);
+  if (!zones) return invalid_request(errors);
+  Problem problem = request::with_zones(*map.grid, std::move(robots.robots), *zones);
   if (options.unreachable_valid && options.plan.unreachable == UnreachablePolicy::kReject) {
     check_reachability(problem, map.world, errors);
   }

@@ -42,7 +42,7 @@ bool check_row(const json& row, const std::string& path, std::optional<long long
 }  // namespace
 
 std::optional<Grid> parse_cells_map(const json& map, const RequestLimits& limits, Errors& errors) {
-  reject_unknown_fields(map, "/map", "map", {"rows", "cols", "cells"}, errors);
+  reject_unknown_fields(map, "/map", "map", {"rows", "cols", "cells", "zones"}, errors);
   const auto rows = read_dimension(map, "/map", "rows", "the number of rows of cells", errors);
   const auto cols = read_dimension(map, "/map", "cols", "the number of cells in each row", errors);
   if (rows && cols &&

@@ -276,7 +276,7 @@ ParsedMap parse_world_map(const json& map, const RequestLimits& limits, Errors& 
   ParsedMap out;
   out.world = true;
   reject_unknown_fields(map, "/map", "map",
-                        {"occupancy", "image", "coverage_cell_m", "unknown_is", "frame_id"}, errors);
+                        {"occupancy", "image", "coverage_cell_m", "unknown_is", "frame_id", "zones"}, errors);
   const auto frame_id = read_frame_id(map, errors);
   const auto unknown_is_free = read_unknown_is_free(map, errors);
   std::optional<OccupancyRaster> raster = map.contains("occupancy")
