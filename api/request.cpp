@@ -146,7 +146,8 @@ ProblemDetails malformed(std::string message) {
 
 }  // namespace
 
-ParseResult parse_plan_request(std::string_view body, const RequestLimits& limits) {
+std::variant<nlohmann::json, ProblemDetails> parse_json_body(std::string_view body,
+                                                             const RequestLimits& limits) {
   // nlohmann builds the document as it parses; the callback refuses a
   // container that would nest deeper than the limit before it is opened,
   // so hostile nesting costs nothing.
@@ -158,9 +159,8 @@ ParseResult parse_plan_request(std::string_view body, const RequestLimits& limit
     }
     return true;
   };
-  json document;
   try {
-    document = json::parse(body.begin(), body.end(), refuse_deep);
+    return json::parse(body.begin(), body.end(), refuse_deep);
   } catch (const TooDeep&) {
     return malformed("it nests deeper than the limit of " + std::to_string(max_depth) + " levels");
   } catch (const json::parse_error& error) {
@@ -169,7 +169,12 @@ ParseResult parse_plan_request(std::string_view body, const RequestLimits& limit
   } catch (const json::exception&) {
     return malformed("it holds a number too large to represent");
   }
-  return parse_plan_request(document, limits);
+}
+
+ParseResult parse_plan_request(std::string_view body, const RequestLimits& limits) {
+  auto document = parse_json_body(body, limits);
+  if (auto* problem = std::get_if<ProblemDetails>(&document)) return std::move(*problem);
+  return parse_plan_request(std::get<json>(document), limits);
 }
 
 }  // namespace gridsweep::api

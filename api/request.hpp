@@ -6,7 +6,7 @@
 #include <variant>
 #include <vector>
 
-#include <nlohmann/json_fwd.hpp>
+#include <nlohmann/json.hpp>
 
 #include "api/error.hpp"
 #include "core/options.hpp"
@@ -47,6 +47,11 @@ struct PlanRequest {
 };
 
 using ParseResult = std::variant<PlanRequest, ProblemDetails>;
+
+/// Parses JSON text under limits.max_depth; malformed text gives
+/// kMalformedJson naming where it goes wrong.
+std::variant<nlohmann::json, ProblemDetails> parse_json_body(std::string_view body,
+                                                             const RequestLimits& limits);
 
 /// Parses and validates a request body. Malformed JSON or nesting deeper
 /// than limits.max_depth gives kMalformedJson; anything semantically wrong

@@ -4,6 +4,7 @@
 #include <string_view>
 
 #include "server/cli_plan.hpp"
+#include "server/cli_repair.hpp"
 #include "server/cli_serve.hpp"
 
 namespace {
@@ -21,6 +22,8 @@ constexpr std::array kSubcommands{
     Subcommand{"plan",
                "plan FILE|- [--pretty] [--format F]  plan one request, print the response or an export",
                gridsweep::server::run_plan},
+    Subcommand{"repair", "repair REQUEST RESPONSE PROGRESS  repair a running plan from files (help repair)",
+               gridsweep::server::run_repair},
     Subcommand{"serve", "serve [--OPTION VALUE]... run the HTTP service (serve --help lists options)",
                gridsweep::server::run_serve},
     Subcommand{"help", "help [SUBCOMMAND]       list the subcommands, or explain one", run_help},
@@ -29,12 +32,17 @@ constexpr std::array kSubcommands{
 void print_usage(std::ostream& out) {
   out << "usage: gridsweep SUBCOMMAND [ARGS...]\n       gridsweep --version\n\nsubcommands:\n";
   for (const Subcommand& command : kSubcommands) out << "  " << command.synopsis << "\n";
-  out << "\n`gridsweep help plan` gives the exit statuses of plan.\n";
+  out << "\n`gridsweep help plan` gives the exit statuses of plan; `gridsweep help repair` explains "
+         "repair.\n";
 }
 
 int run_help(int argc, char** argv) {
   if (argc > 1 && std::string_view(argv[1]) == "plan") {
     std::cout << gridsweep::server::plan_usage();
+    return 0;
+  }
+  if (argc > 1 && std::string_view(argv[1]) == "repair") {
+    std::cout << gridsweep::server::repair_usage();
     return 0;
   }
   print_usage(std::cout);
