@@ -172,6 +172,8 @@ std::string route_label(const std::string& path) {
     if (slash == std::string::npos) return "/v1/plans/{id}";
     if (slash > plans.size() && path.compare(slash, std::string::npos, "/export") == 0)
       return "/v1/plans/{id}/export";
+    if (slash > plans.size() && path.compare(slash, std::string::npos, "/repair") == 0)
+      return "/v1/plans/{id}/repair";
   }
   if (path.rfind("/v1/", 0) == 0) return "/v1/{unknown}";
   return "/{file}";
@@ -281,6 +283,10 @@ void HttpService::install_routes() {
   server_.Get("/v1/plans/([^/]+)", [this](const auto& req, auto& res) { get_plan(req, res); });
   server_.Delete("/v1/plans/([^/]+)", [this](const auto& req, auto& res) { delete_plan(req, res); });
   server_.Get("/v1/plans/([^/]+)/export", [this](const auto& req, auto& res) { export_plan(req, res); });
+  server_.Post("/v1/plans/([^/]+)/repair", [this](const auto& req, auto& res) { post_repair(req, res); });
+  auto refuse_repair = [](const auto&, auto& res) { method_not_allowed(res, "POST"); };
+  server_.Get("/v1/plans/([^/]+)/repair", refuse_repair).Put("/v1/plans/([^/]+)/repair", refuse_repair);
+  server_.Patch("/v1/plans/([^/]+)/repair", refuse_repair).Delete("/v1/plans/([^/]+)/repair", refuse_repair);
   auto refuse_export = [](const auto&, auto& res) { method_not_allowed(res, "GET"); };
   server_.Post("/v1/plans/([^/]+)/export", refuse_export).Put("/v1/plans/([^/]+)/export", refuse_export);
   server_.Patch("/v1/plans/([^/]+)/export", refuse_export).Delete("/v1/plans/([^/]+)/export", refuse_export);
@@ -317,6 +323,19 @@ void HttpService::post_plans(const httplib::Request& req, httplib::Response& res
   ServiceAnswer answer =
       async ? plans_.plan_later(std::move(request), req.body) : plans_.plan_now(std::move(request), req.body);
   if (async) res.set_header("Preference-Applied", "respond-async");
+  if (!answer.plan_id.empty()) res.set_header("Location", "/v1/plans/" + answer.plan_id);
+  reply(res, std::move(answer));
+}
+
+void HttpService::post_repair(const httplib::Request& req, httplib::Response& res) {
+  if (!is_json_media_type(req.get_header_value("Content-Type"))) {
+    return reply_problem(
+        res, make_problem(ErrorCode::kUnsupportedMediaType, "send the repair as application/json"));
+  }
+  const bool async = wants_async(req);
+  ServiceAnswer answer = plans_.repair(req.matches[1], req.body, async);
+  if (answer.problem && answer.status == 422) metrics_.count_plan(PlanOutcome::kInvalid);
+  if (async && !answer.problem) res.set_header("Preference-Applied", "respond-async");
   if (!answer.plan_id.empty()) res.set_header("Location", "/v1/plans/" + answer.plan_id);
   reply(res, std::move(answer));
 }

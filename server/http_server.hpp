@@ -43,6 +43,7 @@ class HttpService {
   void log_access(const httplib::Request& req, const httplib::Response& res);
 
   void post_plans(const httplib::Request& req, httplib::Response& res);
+  void post_repair(const httplib::Request& req, httplib::Response& res);
   void get_plan(const httplib::Request& req, httplib::Response& res);
   void list_plans(const httplib::Request& req, httplib::Response& res);
   void delete_plan(const httplib::Request& req, httplib::Response& res);

@@ -7,6 +7,7 @@
 #include <random>
 
 #include "api/json_text.hpp"
+#include "api/repair.hpp"
 #include "api/stored_document.hpp"
 #include "core/deadline.hpp"
 
@@ -36,6 +37,7 @@ struct PlanService::Job {
   std::string body;
   std::int64_t submitted_ms;
   bool async;
+  std::string repair_of;  ///< the plan this job repairs; empty for a plan of its own
   std::chrono::steady_clock::time_point deadline_at{};
   std::atomic<bool> cancelled{false};
   std::atomic<CancelReason> reason{CancelReason::kNone};
@@ -125,6 +127,7 @@ void PlanService::start() {
     }
     auto job = std::make_shared<Job>(row.id, std::move(std::get<api::PlanRequest>(parsed)), row.request,
                                      row.submitted_ms, true);
+    job->repair_of = row.repair_of;
     {
       std::lock_guard lock(jobs_mutex_);
       jobs_[job->id] = job;
@@ -137,8 +140,46 @@ void PlanService::start() {
 }
 
 ServiceAnswer PlanService::plan_now(api::PlanRequest request, std::string body) {
-  auto job = std::make_shared<Job>(new_plan_id(), std::move(request), without_bom(std::move(body)),
-                                   now_epoch_ms(), false);
+  return answer_now(std::make_shared<Job>(new_plan_id(), std::move(request), without_bom(std::move(body)),
+                                          now_epoch_ms(), false));
+}
+
+ServiceAnswer PlanService::plan_later(api::PlanRequest request, std::string body) {
+  return answer_later(std::make_shared<Job>(new_plan_id(), std::move(request), without_bom(std::move(body)),
+                                            now_epoch_ms(), true));
+}
+
+ServiceAnswer PlanService::repair(const std::string& id, std::string_view body, bool async) {
+  auto row = store_->find(id);
+  if (!row)
+    return problem_answer(api::ErrorCode::kNotFound, "no plan has the id '" + api::echo_ascii(id) + "'");
+  if (row->status != PlanStatus::kDone) {
+    return problem_answer(
+        api::ErrorCode::kConflict,
+        fmt::format("plan '{}' is {}; only a done plan can be repaired", row->id, to_string(row->status)));
+  }
+  api::RepairResult built = [&]() -> api::RepairResult {
+    try {
+      return api::build_repair(json::parse(row->request), json::parse(row->result), body, config_.limits);
+    } catch (const json::exception&) {
+      return api::make_problem(api::ErrorCode::kInternal, "the stored plan cannot be read back");
+    }
+  }();
+  if (auto* problem = std::get_if<api::ProblemDetails>(&built)) {
+    if (problem->code == api::ErrorCode::kInternal) spdlog::error("plan {}: {}", row->id, problem->detail);
+    ServiceAnswer answer;
+    answer.status = problem->status();
+    answer.problem = std::move(*problem);
+    return answer;
+  }
+  auto& repair = std::get<api::RepairRequest>(built);
+  auto job = std::make_shared<Job>(new_plan_id(), std::move(repair.request), std::move(repair.body),
+                                   now_epoch_ms(), async);
+  job->repair_of = row->id;
+  return async ? answer_later(job) : answer_now(job);
+}
+
+ServiceAnswer PlanService::answer_now(const std::shared_ptr<Job>& job) {
   // A synchronous client waits from the moment it asked, so the deadline
   // counts time spent in the queue.
   job->deadline_at = std::chrono::steady_clock::now() + std::chrono::milliseconds(job->request.timeout_ms);
@@ -169,14 +210,12 @@ ServiceAnswer PlanService::plan_now(api::PlanRequest request, std::string body) 
   return answer;
 }
 
-ServiceAnswer PlanService::plan_later(api::PlanRequest request, std::string body) {
-  auto job = std::make_shared<Job>(new_plan_id(), std::move(request), without_bom(std::move(body)),
-                                   now_epoch_ms(), true);
+ServiceAnswer PlanService::answer_later(const std::shared_ptr<Job>& job) {
   if (readiness_ != Readiness::kReady) {
     return problem_answer(api::ErrorCode::kNotReady, "the service is not taking plans right now", 1);
   }
   // Stored before it is queued, so a plan we accept survives any crash.
-  store_->insert({job->id, PlanStatus::kQueued, job->submitted_ms, 0, job->body, "", "", ""});
+  store_->insert({job->id, PlanStatus::kQueued, job->submitted_ms, 0, job->body, "", "", "", job->repair_of});
   ServiceAnswer refused = submit(job);
   if (refused.problem) {
     store_->remove(job->id);
@@ -253,6 +292,7 @@ PlanService::JobOutcome PlanService::execute(Job& job) {
       api::run_plan_request(job.request, Deadline(job.deadline_at, &job.cancelled), planner_);
   if (auto* planned = std::get_if<api::PlannedResponse>(&ran)) {
     json& result = planned->response;
+    if (!job.repair_of.empty()) add_repair_figures(job, result, planned->summary);
     // to_compact_text replaces bad UTF-8 rather than throw, so a done plan
     // always has its text.
     outcome.summary = api::to_compact_text(planned->summary);
@@ -265,6 +305,22 @@ PlanService::JobOutcome PlanService::execute(Job& job) {
   metrics_.observe_planning_seconds(
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
   return outcome;
+}
+
+// A repair's figures compare it with the plan it repairs; when that plan
+// was deleted meanwhile, the result only names it.
+void PlanService::add_repair_figures(const Job& job, json& result, json& summary) {
+  const auto original = store_->find(job.repair_of);
+  if (original && original->status == PlanStatus::kDone) {
+    try {
+      api::add_repair_figures(job.request.problem, json::parse(original->result), job.repair_of, result);
+      summary["metrics"]["reassigned_cells"] = result["metrics"]["reassigned_cells"];
+    } catch (const json::exception& e) {
+      spdlog::error("plan {}: the plan it repairs cannot be read back: {}", job.id, e.what());
+    }
+  }
+  result["repair_of"] = job.repair_of;
+  summary["repair_of"] = job.repair_of;
 }
 
 PlanService::JobOutcome PlanService::failed(const Job& job, api::PlanFailure failure) {
@@ -310,7 +366,8 @@ void PlanService::persist(const Job& job, const JobOutcome& outcome) {
                  job.body,
                  outcome.result,
                  "",
-                 outcome.summary};
+                 outcome.summary,
+                 job.repair_of};
   if (outcome.problem) row.error = api::to_json(*outcome.problem).dump();
   if (job.async) {
     store_->finish(row);
@@ -328,8 +385,11 @@ ServiceAnswer PlanService::find(const std::string& id) {
   answer.plan_id = row->id;
   const bool done = row->status == PlanStatus::kDone;
   const bool failed = row->status == PlanStatus::kFailed;
+  nlohmann::ordered_json fields = plan_fields(*row);
+  if (!row->repair_of.empty()) fields["repair_of"] = row->repair_of;
+  if (const auto repairs = store_->repairs_of(row->id); !repairs.empty()) fields["repairs"] = repairs;
   answer.body = api::object_with_stored(
-      plan_fields(*row),
+      fields,
       {{"request", row->request}, {"result", done ? row->result : ""}, {"error", failed ? row->error : ""}});
   return answer;
 }

@@ -10,6 +10,8 @@
 #include <string>
 #include <unordered_map>
 
+#include <nlohmann/json.hpp>
+
 #include "api/error.hpp"
 #include "api/export/export.hpp"
 #include "api/request.hpp"
@@ -49,6 +51,11 @@ class PlanService {
 
   ServiceAnswer plan_now(api::PlanRequest request, std::string body);
   ServiceAnswer plan_later(api::PlanRequest request, std::string body);
+  /// Repairs the done plan `id` with the repair body `body`: a new stored
+  /// plan (answered now, or queued when `async`) whose result has
+  /// repair_of. 404 for an unknown id, 409 unless the plan is done, 422 for
+  /// a bad repair; nothing stored changes on a refusal.
+  ServiceAnswer repair(const std::string& id, std::string_view body, bool async);
   ServiceAnswer find(const std::string& id);
   ServiceAnswer list(int limit);
   ServiceAnswer remove(const std::string& id);
@@ -68,6 +75,9 @@ class PlanService {
   enum class CancelReason : int { kNone, kDeleted, kShutdown, kDeadline };
 
   ServiceAnswer submit(std::shared_ptr<Job> job);
+  ServiceAnswer answer_now(const std::shared_ptr<Job>& job);
+  ServiceAnswer answer_later(const std::shared_ptr<Job>& job);
+  void add_repair_figures(const Job& job, nlohmann::json& result, nlohmann::json& summary);
   void run(const std::shared_ptr<Job>& job);
   JobOutcome execute(Job& job);
   JobOutcome failed(const Job& job, api::PlanFailure failure);

@@ -65,6 +65,7 @@ StoredPlan read_row(const Statement& row, bool with_documents) {
   if (with_documents) {
     plan.request = row.text(6);
     plan.result = row.text(7);
+    plan.repair_of = row.text(8);
   }
   return plan;
 }
@@ -99,6 +100,15 @@ PlanStore::PlanStore(const std::string& data_dir) {
       " finished_ms INTEGER NOT NULL DEFAULT 0, error TEXT NOT NULL DEFAULT '',"
       " summary TEXT NOT NULL DEFAULT '', request TEXT NOT NULL, result TEXT NOT NULL DEFAULT '')");
   exec("CREATE INDEX IF NOT EXISTS plans_by_time ON plans (submitted_ms DESC)");
+  add_repair_column();
+  exec("CREATE INDEX IF NOT EXISTS plans_by_original ON plans (repair_of)");
+}
+
+// Stores made before repairs existed lack the column; adding it keeps them.
+void PlanStore::add_repair_column() {
+  Statement columns(db_, "SELECT 1 FROM pragma_table_info('plans') WHERE name = 'repair_of'");
+  if (columns.step()) return;
+  exec("ALTER TABLE plans ADD COLUMN repair_of TEXT NOT NULL DEFAULT ''");
 }
 
 PlanStore::~PlanStore() { sqlite3_close(db_); }
@@ -115,14 +125,15 @@ void PlanStore::exec(const char* sql) {
 void PlanStore::insert(const StoredPlan& plan) {
   std::lock_guard lock(mutex_);
   Statement stmt(db_,
-                 "INSERT INTO plans (id, status, submitted_ms, finished_ms, error, summary, request, result)"
-                 " VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8)");
+                 "INSERT INTO plans (id, status, submitted_ms, finished_ms, error, summary, request, result,"
+                 " repair_of) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9)");
   stmt.bind(1, plan.id).bind(2, std::string(to_string(plan.status))).bind(3, plan.submitted_ms);
   stmt.bind(4, plan.finished_ms)
       .bind(5, plan.error)
       .bind(6, plan.summary)
       .bind(7, plan.request)
-      .bind(8, plan.result);
+      .bind(8, plan.result)
+      .bind(9, plan.repair_of);
   stmt.step();
 }
 
@@ -146,7 +157,7 @@ bool PlanStore::finish(const StoredPlan& plan) {
 std::optional<StoredPlan> PlanStore::find(const std::string& id) {
   std::lock_guard lock(mutex_);
   Statement stmt(db_,
-                 "SELECT id, status, submitted_ms, finished_ms, error, summary, request, result"
+                 "SELECT id, status, submitted_ms, finished_ms, error, summary, request, result, repair_of"
                  " FROM plans WHERE id = ?1");
   stmt.bind(1, id);
   if (!stmt.step()) return std::nullopt;
@@ -171,6 +182,15 @@ bool PlanStore::remove(const std::string& id) {
   return stmt.changes() > 0;
 }
 
+std::vector<std::string> PlanStore::repairs_of(const std::string& id) {
+  std::lock_guard lock(mutex_);
+  Statement stmt(db_, "SELECT id FROM plans WHERE repair_of = ?1 ORDER BY submitted_ms, rowid");
+  stmt.bind(1, id);
+  std::vector<std::string> ids;
+  while (stmt.step()) ids.push_back(stmt.text(0));
+  return ids;
+}
+
 void PlanStore::requeue_running() {
   std::lock_guard lock(mutex_);
   exec("UPDATE plans SET status = 'queued' WHERE status = 'running'");
@@ -179,8 +199,8 @@ void PlanStore::requeue_running() {
 std::vector<StoredPlan> PlanStore::unfinished() {
   std::lock_guard lock(mutex_);
   Statement stmt(db_,
-                 "SELECT id, status, submitted_ms, finished_ms, error, summary, request, result FROM plans"
-                 " WHERE status IN ('queued', 'running') ORDER BY submitted_ms, rowid");
+                 "SELECT id, status, submitted_ms, finished_ms, error, summary, request, result, repair_of"
+                 " FROM plans WHERE status IN ('queued', 'running') ORDER BY submitted_ms, rowid");
   std::vector<StoredPlan> plans;
   while (stmt.step()) plans.push_back(read_row(stmt, true));
   return plans;

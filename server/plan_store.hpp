@@ -24,6 +24,7 @@ struct StoredPlan {
   std::string result;             ///< response document, when done
   std::string error;              ///< problem document, when failed
   std::string summary;            ///< the result without paths, for listings
+  std::string repair_of;          ///< the id of the plan this one repairs; empty for a plan of its own
 };
 
 /// The SQLite plan store (WAL, synchronous=FULL): a row committed before a
@@ -44,6 +45,8 @@ class PlanStore {
   /// Newest first, without request and result.
   std::vector<StoredPlan> latest(int limit);
   bool remove(const std::string& id);
+  /// Ids of the plans that repair plan `id`, oldest first.
+  std::vector<std::string> repairs_of(const std::string& id);
   /// Rows a dead process left running are queued again.
   void requeue_running();
   /// Queued or running rows, oldest first: work to redo after a restart.
@@ -53,6 +56,7 @@ class PlanStore {
 
  private:
   void exec(const char* sql);
+  void add_repair_column();
   sqlite3* db_ = nullptr;
   std::mutex mutex_;
 };
