@@ -9,7 +9,7 @@ constexpr std::string_view kDocument = R"openapi({
   "info": {
     "title": "gridsweep",
     "version": "0.1.0",
-    "description": "Multi-robot sweep coverage planning on grid maps: RPEP partition plus ISTC coverage paths. Errors are RFC 9457 problem documents."
+    "description": "Multi-robot sweep coverage planning on grid maps: RPEP partition plus ISTC coverage paths. Sub-areas are disjoint, so no two robots ever share a cell. Running plans can be repaired (zones, failures, robots that join). Errors are RFC 9457 problem documents."
   },
   "paths": {
     "/v1/plans": {
@@ -57,6 +57,30 @@ constexpr std::string_view kDocument = R"openapi({
         "responses": {
           "204": {"description": "Deleted."},
           "404": {"$ref": "#/components/responses/Problem"}
+        }
+      }
+    },
+    "/v1/plans/{id}/repair": {
+      "parameters": [{"name": "id", "in": "path", "required": true, "schema": {"type": "string"}}],
+      "post": {
+        "summary": "Repair a done plan while it runs: plan what is left from the robots' current cells (docs/missions.md). The answer is a new stored plan with repair_of; the original is not changed, and its record lists its repairs. Synchronous unless 'Prefer: respond-async'.",
+        "parameters": [
+          {"name": "Prefer", "in": "header", "required": false, "schema": {"type": "string"}, "description": "respond-async: answer 202 at once and plan in the background."}
+        ],
+        "requestBody": {"required": true, "content": {"application/json": {"schema": {"$ref": "#/components/schemas/RepairRequest"}}}},
+        "responses": {
+          "200": {"description": "The repaired plan, stored under its own id.", "headers": {"Location": {"schema": {"type": "string"}}},
+                  "content": {"application/json": {"schema": {"$ref": "#/components/schemas/PlanResponse"}}}},
+          "202": {"description": "Accepted; poll the Location.", "headers": {"Location": {"schema": {"type": "string"}}},
+                  "content": {"application/json": {"schema": {"$ref": "#/components/schemas/Accepted"}}}},
+          "400": {"$ref": "#/components/responses/Problem"},
+          "404": {"$ref": "#/components/responses/Problem"},
+          "409": {"$ref": "#/components/responses/Problem"},
+          "413": {"$ref": "#/components/responses/Problem"},
+          "415": {"$ref": "#/components/responses/Problem"},
+          "422": {"$ref": "#/components/responses/Problem"},
+          "503": {"$ref": "#/components/responses/Problem"},
+          "504": {"$ref": "#/components/responses/Problem"}
         }
       }
     },
@@ -109,7 +133,35 @@ constexpr std::string_view kDocument = R"openapi({
         "required": ["rows", "cols", "cells"],
         "additionalProperties": false,
         "properties": {"rows": {"type": "integer", "minimum": 1}, "cols": {"type": "integer", "minimum": 1},
-                       "cells": {"type": "array", "items": {"type": "string", "pattern": "^[.#]*$"}, "description": "One string per row, row 0 at the top: '.' free, '#' obstacle."}}
+                       "cells": {"type": "array", "items": {"type": "string", "pattern": "^[.#]*$"}, "description": "One string per row, row 0 at the top: '.' free, '#' obstacle."},
+                       "zones": {"type": "array", "items": {"$ref": "#/components/schemas/Zone"}}}
+      },
+      "Zone": {
+        "type": "object",
+        "description": "no_go: impassable. skip: passable, needs no cover (already swept, must not be scrubbed). Exactly one of cells (any map, coverage cells) and polygon (maps in metres only); a coverage cell is in a polygon zone when its centre lies inside. A no_go zone over a robot's start is a 422; cells to cover that a zone cuts off from every robot follow options.unreachable.",
+        "required": ["kind"],
+        "additionalProperties": false,
+        "properties": {
+          "kind": {"type": "string", "enum": ["no_go", "skip"]},
+          "cells": {"type": "array", "items": {"$ref": "#/components/schemas/Cell"}, "minItems": 2, "maxItems": 2, "description": "[[r0, c0], [r1, c1]]: the inclusive rectangle between two corners inside the map."},
+          "polygon": {"type": "array", "items": {"type": "array", "items": {"type": "number"}, "minItems": 2, "maxItems": 2}, "minItems": 3, "description": "[[x, y], ...] in metres in the map frame."}
+        }
+      },
+      "RepairRequest": {
+        "type": "object",
+        "required": ["robots"],
+        "additionalProperties": false,
+        "properties": {
+          "robots": {"type": "array", "description": "Every robot of the plan once, with progress; robots that join with start (or position on maps in metres), as in a plan request.",
+                     "items": {"oneOf": [
+                       {"type": "object", "required": ["id", "progress"], "additionalProperties": false, "properties": {
+                         "id": {"type": "string"},
+                         "progress": {"type": "integer", "minimum": 1, "description": "Cells of its path the robot has swept: 1 = still at its start; its current cell is path[progress - 1]."},
+                         "status": {"type": "string", "enum": ["active", "failed"], "default": "active", "description": "failed: keeps what it swept, plans nothing more."}}},
+                       {"$ref": "#/components/schemas/RobotRequest"}]}},
+          "zones": {"type": "array", "items": {"$ref": "#/components/schemas/Zone"}, "description": "Added to the plan's own; a new no_go zone over a robot's current cell is a 422."},
+          "options": {"type": "object", "description": "Fields of PlanRequest.options, each replacing the plan's own."}
+        }
       },
       "Origin": {"type": "array", "items": {"type": "number"}, "minItems": 3, "maxItems": 3, "description": "[x, y, yaw] of the map's lower-left corner, metres and radians."},
       "OccupancyMap": {
@@ -151,7 +203,8 @@ constexpr std::string_view kDocument = R"openapi({
           "image": {"$ref": "#/components/schemas/ImageMap"},
           "coverage_cell_m": {"type": "number", "minimum": 0.0001, "maximum": 1000, "description": "Side of a coverage cell; the map's resolution by default."},
           "unknown_is": {"type": "string", "enum": ["obstacle", "free"], "default": "obstacle"},
-          "frame_id": {"type": "string", "pattern": "^[A-Za-z0-9_./:-]{1,100}$", "default": "map"}
+          "frame_id": {"type": "string", "pattern": "^[A-Za-z0-9_./:-]{1,100}$", "default": "map"},
+          "zones": {"type": "array", "items": {"$ref": "#/components/schemas/Zone"}}
         }
       },
       "RobotRequest": {
@@ -202,7 +255,8 @@ constexpr std::string_view kDocument = R"openapi({
         "type": "object",
         "required": ["free_cells", "robots", "llp", "tpt", "lower_bound", "llp_ratio", "total_length"],
         "properties": {
-          "free_cells": {"type": "integer"}, "robots": {"type": "integer"}, "llp": {"type": "integer"}, "tpt": {"type": "integer"},
+          "free_cells": {"type": "integer", "description": "cells to cover planned for: free cells less skip zones, swept cells of a repair and unreachable cells"}, "robots": {"type": "integer"},
+          "reassigned_cells": {"type": "integer", "description": "repaired plans only: cells still to cover whose robot in the repaired plan carries on and that now belong to another robot"}, "llp": {"type": "integer"}, "tpt": {"type": "integer"},
           "lower_bound": {"type": "integer"}, "llp_ratio": {"type": "number"}, "total_length": {"type": "integer"},
           "partition_ms": {"type": "number"}, "path_ms": {"type": "number"}, "total_ms": {"type": "number"},
           "makespan_m": {"type": "number"}, "lower_bound_m": {"type": "number"}, "area_m2": {"type": "number"},
@@ -224,10 +278,11 @@ constexpr std::string_view kDocument = R"openapi({
         "required": ["robots", "assignment", "metrics", "algorithm"],
         "properties": {
           "robots": {"type": "array", "items": {"$ref": "#/components/schemas/RobotPlan"}},
-          "assignment": {"type": "array", "items": {"type": "array", "items": {"type": "integer"}}},
+          "assignment": {"type": "array", "items": {"type": "array", "items": {"type": "integer"}}, "description": "per cell, the index of the robot whose sub-area holds it; -1 for an obstacle, a no_go or unreachable cell, and a cell that needs no cover and that no path passes"},
           "metrics": {"$ref": "#/components/schemas/PlanMetrics"},
           "algorithm": {"$ref": "#/components/schemas/Algorithm"},
-          "map_frame": {"$ref": "#/components/schemas/MapFrame"}
+          "map_frame": {"$ref": "#/components/schemas/MapFrame"},
+          "repair_of": {"type": "string", "description": "repaired plans only: the id of the plan repaired"}
         }
       },
       "MapFrame": {
@@ -254,8 +309,10 @@ constexpr std::string_view kDocument = R"openapi({
           "id": {"type": "string"}, "status": {"$ref": "#/components/schemas/PlanStatus"},
           "submitted_at": {"type": "string", "format": "date-time"},
           "finished_at": {"type": ["string", "null"], "format": "date-time"},
-          "request": {"$ref": "#/components/schemas/PlanRequest"},
+          "request": {"$ref": "#/components/schemas/PlanRequest", "description": "For a repaired plan, the remainder as a plan request: the swept cells as skip zones, the robots from their current cells."},
           "result": {"$ref": "#/components/schemas/PlanResponse"},
+          "repair_of": {"type": "string", "description": "the id of the plan this one repairs"},
+          "repairs": {"type": "array", "items": {"type": "string"}, "description": "ids of the plans that repair this one, oldest first"},
           "error": {"$ref": "#/components/schemas/Problem"}
         }
       },

@@ -12,3 +12,9 @@ target_compile_definitions(api_golden_tests PRIVATE GRIDSWEEP_EXAMPLES_DIR="${PR
 # GRIDSWEEP_UPDATE_GOLDEN=1 in the environment rewrites the golden files
 # (see golden_test.cpp); ctest passes the environment through.
 gtest_discover_tests(api_golden_tests PROPERTIES LABELS api)
+
+# Missions that change: zones in requests and repairs of running plans.
+add_executable(api_mission_tests zones_test.cpp repair_test.cpp)
+target_link_libraries(api_mission_tests PRIVATE gridsweep_api gridsweep_test_support GTest::gtest_main gridsweep_warnings)
+target_include_directories(api_mission_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+gtest_discover_tests(api_mission_tests PROPERTIES LABELS api)
