@@ -44,7 +44,7 @@ Repaired repaired(const Stored& stored, const json& body) {
     ADD_FAILURE() << problem->detail << " "
                   << (problem->errors.empty() ? ""
                                               : problem->errors[0].path + " " + problem->errors[0].message);
-    return {};
+    throw std::runtime_error("the repair was refused");
   }
   Repaired out{std::move(std::get<RepairRequest>(built)), {}, {}};
   out.plan = gridsweep::plan(out.repair.request.problem, out.repair.request.options);
@@ -63,7 +63,7 @@ std::string refusal(const Stored& stored, const json& body) {
   return problem->errors[0].path + ": " + problem->errors[0].message;
 }
 
-json cells_request(const Problem& problem) {
+json cells_request(const Problem& problem, bool refine) {
   const Grid& grid = problem.grid();
   std::vector<std::string> rows;
   for (int r = 0; r < grid.rows(); ++r) {
@@ -76,7 +76,7 @@ json cells_request(const Problem& problem) {
     robots.push_back(robot_json(robot.id, robot.start.row, robot.start.col));
   return {{"map", {{"rows", grid.rows()}, {"cols", grid.cols()}, {"cells", rows}}},
           {"robots", robots},
-          {"options", {{"unreachable", "ignore"}, {"refine", false}}}};
+          {"options", {{"unreachable", "ignore"}, {"refine", refine}}}};
 }
 
 std::vector<Cell> path_of(const json& robot) {
@@ -140,7 +140,7 @@ TEST(Repair, RandomProgressFailuresJoinsAndZonesGiveValidPlans) {
                                             .obstacle_share = 0.05 * (k % 5),
                                             .robots = 1 + k % 5,
                                             .seed = 19000 + static_cast<std::uint64_t>(k)});
-    const Stored stored = planned(cells_request(problem));
+    const Stored stored = planned(cells_request(problem, k % 3 == 0));
     std::vector<Cell> swept;
     std::vector<Cell> current;
     const json body = random_repair(stored, rng, swept, current);
@@ -154,7 +154,13 @@ TEST(Repair, RandomProgressFailuresJoinsAndZonesGiveValidPlans) {
     const Repaired out = repaired(stored, body);
     const Problem& remainder = out.repair.request.problem;
     const std::string where = "map " + std::to_string(k) + " " + body.dump();
-    ASSERT_TRUE(testing_support::is_valid_plan(remainder, out.plan)) << where;
+    // Cells a zone cut off are left out (options.unreachable is ignore): the
+    // plan is valid for the problem without them.
+    std::vector<int> cut_off = remainder.unreachable_cells();
+    const std::vector<int> skipped = remainder.unreachable_skipped_cells();
+    cut_off.insert(cut_off.end(), skipped.begin(), skipped.end());
+    const Problem reachable(remainder.grid().with_blocked(cut_off), remainder.robots(), remainder.no_cover());
+    ASSERT_TRUE(testing_support::is_valid_plan(reachable, out.plan)) << where;
     // Each path starts at its robot's current cell (or the joining start).
     ASSERT_EQ(out.plan.paths.size(), current.size()) << where;
     for (std::size_t r = 0; r < current.size(); ++r)
@@ -209,8 +215,8 @@ TEST(Repair, AFailedRobotsCorridorGoesToTheOthers) {
       {{"robots", {{{"id", "r1"}, {"progress", 3}}, {{"id", "r2"}, {"progress", 1}, {"status", "failed"}}}}});
   ASSERT_EQ(out.plan.paths.size(), 1U);
   EXPECT_EQ(out.response["robots"][0]["id"], "r1");
-  // r1 covers all 43 free cells less the 3 it swept and r2's start.
-  EXPECT_EQ(out.plan.metrics.free_cells, 43 - 3 - 1);
+  // r1 covers all 41 free cells less the 3 it swept and r2's start.
+  EXPECT_EQ(out.plan.metrics.free_cells, 41 - 3 - 1);
 }
 
 TEST(Repair, AZoneThatSplitsTheMapFollowsOptionsUnreachable) {
@@ -222,7 +228,7 @@ TEST(Repair, AZoneThatSplitsTheMapFollowsOptionsUnreachable) {
   ignoring["options"] = {{"unreachable", "ignore"}};
   const Repaired out = repaired(stored, ignoring);
   EXPECT_EQ(out.plan.metrics.unreachable_cells, 20);
-  EXPECT_EQ(out.plan.metrics.free_cells, 43 - 1 - 20 - 1);
+  EXPECT_EQ(out.plan.metrics.free_cells, 41 - 1 - 20 - 1);
 }
 
 TEST(Repair, EveryRobotAtItsLastCellHasNothingLeft) {
@@ -242,7 +248,7 @@ TEST(Repair, ProgressOneEverywhereIsAFreshPlan) {
       repaired(stored, {{"robots", {{{"id", "r2"}, {"progress", 1}}, {{"id", "r1"}, {"progress", 1}}}}});
   // Only the two starts are swept; the rest is planned as before.
   EXPECT_LE(out.plan.metrics.llp, stored.response["metrics"]["llp"].get<int>());
-  EXPECT_EQ(out.plan.metrics.free_cells, 43 - 2);
+  EXPECT_EQ(out.plan.metrics.free_cells, 41 - 2);
 }
 
 TEST(Repair, ARepairOfARepairChains) {
@@ -289,7 +295,7 @@ TEST(Repair, EachFaultIsA422AtItsPointer) {
   EXPECT_EQ(refusal(stored, {{"robots",
                               {{{"id", "r1"}, {"progress", 3}, {"status", "failed"}},
                                {{"id", "r2"}, {"progress", 2}, {"status", "failed"}}}}}),
-            "/robots: leaves no robot to sweep the 38 cells left: every robot failed and none joins");
+            "/robots: leaves no robot to sweep the 36 cells left: every robot failed and none joins");
   // A joining robot's fault points into the repair, not into the remainder.
   EXPECT_EQ(refusal(stored, {{"robots", {{{"id", "r1"}, {"progress", 1}}, r2, robot_json("r5", 0, 5)}}}),
             "/robots/2/start: robot 'r5' starts on an obstacle at [0, 5]");
