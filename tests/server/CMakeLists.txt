@@ -10,7 +10,8 @@ add_executable(server_tests
   load_test.cpp
   lifecycle_test.cpp
   hardening_test.cpp
-  exports_test.cpp)
+  exports_test.cpp
+  repair_test.cpp)
 target_link_libraries(server_tests PRIVATE gridsweep_server gridsweep_test_support GTest::gtest_main gridsweep_warnings)
 if(TARGET gridsweep)
   add_dependencies(server_tests gridsweep)

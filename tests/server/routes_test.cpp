@@ -211,8 +211,8 @@ TEST_F(Routes, OpenApiDocumentsEveryRoute) {
   ASSERT_TRUE(answer && answer->status == 200);
   const json document = json::parse(answer->body);
   EXPECT_EQ(document["openapi"].get<std::string>().rfind("3.", 0), 0u);
-  for (const char* route :
-       {"/v1/plans", "/v1/plans/{id}", "/healthz", "/readyz", "/metrics", "/openapi.json", "/"}) {
+  for (const char* route : {"/v1/plans", "/v1/plans/{id}", "/v1/plans/{id}/repair", "/healthz", "/readyz",
+                            "/metrics", "/openapi.json", "/"}) {
     EXPECT_TRUE(document["paths"].contains(route)) << route;
   }
 }
