@@ -20,6 +20,7 @@
 #include "tests/support/golden_files.hpp"
 
 #include "api/json_text.hpp"
+#include "api/repair.hpp"
 #include "api/request.hpp"
 #include "api/response.hpp"
 #include "core/planner.hpp"
@@ -68,8 +69,11 @@ Outcome run_example(const std::string& name) {
   const Plan plan = gridsweep::plan(request.problem, request.options);
   // The planner covers what it can reach; ignored cells are checked as the
   // obstacles it treats them as.
-  const Problem planned(request.problem.grid().with_blocked(request.problem.unreachable_cells()),
-                        request.problem.robots());
+  std::vector<int> cut_off = request.problem.unreachable_cells();
+  const std::vector<int> skipped = request.problem.unreachable_skipped_cells();
+  cut_off.insert(cut_off.end(), skipped.begin(), skipped.end());
+  const Problem planned(request.problem.grid().with_blocked(cut_off), request.problem.robots(),
+                        request.problem.no_cover());
   for (const Violation& violation : validate(planned, plan)) {
     ADD_FAILURE() << name << ": " << violation.rule << ": " << violation.message;
   }
@@ -121,6 +125,49 @@ std::string test_name(const ::testing::TestParamInfo<std::string>& param_info) {
 }
 
 INSTANTIATE_TEST_SUITE_P(DocsExamples, Golden, ::testing::ValuesIn(example_names()), test_name);
+
+// NAME.repair.json repairs the plan NAME.response.json of NAME.request.json;
+// NAME.repaired.json is the repaired plan's response (the CLI's, without
+// repair_of) and NAME.remainder.json the remainder as a plan request.
+std::vector<std::string> repair_names() {
+  std::vector<std::string> names;
+  for (const auto& entry : fs::directory_iterator(kExamples)) {
+    const std::string file = entry.path().filename().string();
+    if (file.ends_with(".repair.json")) names.push_back(file.substr(0, file.size() - 12));
+  }
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+class GoldenRepair : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(GoldenRepair, MatchesTheCheckedInRepairedPlan) {
+  const std::string name = GetParam();
+  const json request = json::parse(read_text(kExamples / (name + std::string(kRequestSuffix))));
+  const json response = json::parse(read_text(kExamples / (name + ".response.json")));
+  const std::string body = read_text(kExamples / (name + ".repair.json"));
+  auto built = build_repair(request, response, std::string_view(body), RequestLimits{});
+  ASSERT_TRUE(std::holds_alternative<RepairRequest>(built));
+  const auto& repair = std::get<RepairRequest>(built);
+  const Plan plan = gridsweep::plan(repair.request.problem, repair.request.options);
+  for (const Violation& violation : validate(repair.request.problem, plan)) {
+    ADD_FAILURE() << name << ": " << violation.rule << ": " << violation.message;
+  }
+  json repaired = plan_to_json(repair.request, plan);
+  add_repair_figures(repair.request.problem, response, std::nullopt, repaired);
+  const std::vector<Outcome> outcomes{{name + ".repaired.json", to_pretty_text(blank_timings(repaired))},
+                                      {name + ".remainder.json", to_pretty_text(json::parse(repair.body))}};
+  for (const auto& [file, text] : outcomes) {
+    if (testing_support::updating_golden()) {
+      std::ofstream(kExamples / file, std::ios::binary) << text;
+      continue;
+    }
+    ASSERT_TRUE(fs::exists(kExamples / file)) << file << " is missing; GRIDSWEEP_UPDATE_GOLDEN=1 writes it";
+    EXPECT_TRUE(same_text(read_text(kExamples / file), text)) << file;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(DocsExamples, GoldenRepair, ::testing::ValuesIn(repair_names()), test_name);
 
 TEST(GoldenFiles, EveryExampleHasARequest) {
   for (const auto& entry : fs::directory_iterator(kExamples)) {
