@@ -314,4 +314,41 @@ TEST_F(Cli, ReportsAMissedDeadlineAsA504AndExits3) {
   EXPECT_EQ(problem["status"], 504);
 }
 
+// ---- gridsweep repair ------------------------------------------------------
+
+TEST_F(Cli, RepairsTheExamplePlanAsTheGoldenFileSays) {
+  const fs::path remainder = write_file("remainder.json", "");
+  const Run run = gridsweep("repair " + quoted(kExamples / "zones.request.json") + " " +
+                            quoted(kExamples / "zones.response.json") + " " +
+                            quoted(kExamples / "zones.repair.json") + " --request-out " + quoted(remainder));
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_EQ(run.err, "");
+  EXPECT_EQ(blank_timings(json::parse(run.out)),
+            blank_timings(json::parse(read_text(kExamples / "zones.repaired.json"))));
+  EXPECT_EQ(json::parse(read_text(remainder)), json::parse(read_text(kExamples / "zones.remainder.json")));
+  // The remainder is a plan request of its own.
+  EXPECT_EQ(gridsweep("plan " + quoted(remainder)).status, 0);
+}
+
+TEST_F(Cli, ARefusedRepairIsA422OnStderrAndExits2) {
+  const fs::path progress = write_file("progress.json", R"({"robots": [{"id": "r1", "progress": 0}]})");
+  const Run run = gridsweep("repair " + quoted(kExamples / "zones.request.json") + " " +
+                            quoted(kExamples / "zones.response.json") + " " + quoted(progress));
+  EXPECT_EQ(run.status, 2);
+  EXPECT_EQ(run.out, "");
+  const json problem = json::parse(run.err);
+  EXPECT_EQ(problem["status"], 422);
+  EXPECT_EQ(problem["errors"][0]["path"], "/robots/0/progress");
+}
+
+TEST_F(Cli, RepairNeedsThreeFilesAndHelpExplainsIt) {
+  const Run few = gridsweep("repair " + quoted(kExamples / "zones.request.json"));
+  EXPECT_EQ(few.status, 2);
+  EXPECT_NE(few.err.find("usage: gridsweep repair REQUEST RESPONSE PROGRESS"), std::string::npos) << few.err;
+  const Run help = gridsweep("help repair");
+  EXPECT_EQ(help.status, 0);
+  EXPECT_NE(help.out.find("usage: gridsweep repair REQUEST RESPONSE PROGRESS"), std::string::npos)
+      << help.out;
+}
+
 }  // namespace
