@@ -79,16 +79,15 @@ std::optional<Progress> read_progress(const json& item, const std::string& path,
   if (const json* p = find_field(item, "progress")) {
     const auto value = request::as_integer(*p);
     if (!value || *value < 1 || *value > length) {
-      errors.add(child(path, "progress"),
-                 "must be an integer from 1 (still at its start) to " + std::to_string(length) +
-                     " (the length of the path of robot " + display_id(robot.id) + "), got " + describe(*p));
+      errors.add(child(path, "progress"), "must be an integer from 1 (still at its start) to " +
+                                              std::to_string(length) + " (the length of the path of robot " +
+                                              display_id(robot.id) + "), got " + describe(*p));
       return std::nullopt;
     }
     out.progress = static_cast<int>(*value);
   } else {
     errors.add(child(path, "progress"), "is required: how many cells of its path robot " +
-                                                     display_id(robot.id) +
-                                                     " has swept (1 = still at its start)");
+                                            display_id(robot.id) + " has swept (1 = still at its start)");
     return std::nullopt;
   }
   if (const json* s = find_field(item, "status")) {
@@ -133,7 +132,7 @@ RepairRobots read_robots(const json& list, const std::vector<PlannedRobot>& plan
     const std::string& name = id->get_ref<const std::string&>();
     if (const auto [it, fresh] = seen.emplace(name, k); !fresh) {
       errors.add(child(path, "id"), "repeats robot " + display_id(name) + " of /robots/" +
-                                                 std::to_string(it->second) + "; each robot appears once");
+                                        std::to_string(it->second) + "; each robot appears once");
       continue;
     }
     if (const auto it = plan_index.find(name); it != plan_index.end()) {
@@ -144,9 +143,8 @@ RepairRobots read_robots(const json& list, const std::vector<PlannedRobot>& plan
     } else {
       std::vector<std::string> ids;
       for (const PlannedRobot& robot : planned) ids.push_back(display_id(robot.id));
-      errors.add(child(path, "id"), "names robot " + display_id(name) +
-                                                 ", which is not in the plan (" + request::join(ids) +
-                                                 "); a robot that joins gives its start");
+      errors.add(child(path, "id"), "names robot " + display_id(name) + ", which is not in the plan (" +
+                                        request::join(ids) + "); a robot that joins gives its start");
     }
   }
   for (std::size_t r = 0; r < planned.size(); ++r) {
