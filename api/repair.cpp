@@ -36,16 +36,7 @@ struct Joining {
   json entry;
 };
 
-ProblemDetails invalid(Errors& errors) {
-  const std::size_t count = errors.count();
-  std::vector<FieldError> list = errors.take();
-  std::string detail = count == 1
-                           ? "The repair has 1 error: " +
-                                 (list.front().path.empty() ? std::string("the body") : list.front().path) +
-                                 " " + list.front().message + "."
-                           : "The repair has " + std::to_string(count) + " errors, listed in errors.";
-  return make_problem(ErrorCode::kInvalidRequest, std::move(detail), std::move(list));
-}
+ProblemDetails invalid(Errors& errors) { return request::invalid(errors, "repair"); }
 
 ProblemDetails unreadable_plan(const std::string& what) {
   return make_problem(ErrorCode::kInternal, "the stored plan cannot be read back (" + what + ")");

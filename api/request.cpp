@@ -62,16 +62,7 @@ std::optional<std::vector<Zone>> map_zones(const json& body, const Grid& grid,
   return zones;
 }
 
-ProblemDetails invalid_request(Errors& errors) {
-  const std::size_t count = errors.count();
-  std::vector<FieldError> list = errors.take();
-  std::string detail = count == 1
-                           ? "The request has 1 error: " +
-                                 (list.front().path.empty() ? std::string("the body") : list.front().path) +
-                                 " " + list.front().message + "."
-                           : "The request has " + std::to_string(count) + " errors, listed in errors.";
-  return make_problem(ErrorCode::kInvalidRequest, std::move(detail), std::move(list));
-}
+ProblemDetails invalid_request(Errors& errors) { return request::invalid(errors, "request"); }
 
 }  // namespace
 

@@ -149,15 +149,26 @@ ServiceAnswer PlanService::plan_later(api::PlanRequest request, std::string body
                                             now_epoch_ms(), true));
 }
 
-ServiceAnswer PlanService::repair(const std::string& id, std::string_view body, bool async) {
+std::optional<StoredPlan> PlanService::done_plan(const std::string& id, std::string_view use,
+                                                 ServiceAnswer& refusal) {
   auto row = store_->find(id);
-  if (!row)
-    return problem_answer(api::ErrorCode::kNotFound, "no plan has the id '" + api::echo_ascii(id) + "'");
-  if (row->status != PlanStatus::kDone) {
-    return problem_answer(
-        api::ErrorCode::kConflict,
-        fmt::format("plan '{}' is {}; only a done plan can be repaired", row->id, to_string(row->status)));
+  if (!row) {
+    refusal = problem_answer(api::ErrorCode::kNotFound, "no plan has the id '" + api::echo_ascii(id) + "'");
+    return std::nullopt;
   }
+  if (row->status != PlanStatus::kDone) {
+    refusal = problem_answer(
+        api::ErrorCode::kConflict,
+        fmt::format("plan '{}' is {}; only a done plan can be {}", row->id, to_string(row->status), use));
+    return std::nullopt;
+  }
+  return row;
+}
+
+ServiceAnswer PlanService::repair(const std::string& id, std::string_view body, bool async) {
+  ServiceAnswer refusal;
+  const auto row = done_plan(id, "repaired", refusal);
+  if (!row) return refusal;
   api::RepairResult built = [&]() -> api::RepairResult {
     try {
       return api::build_repair(json::parse(row->request), json::parse(row->result), body, config_.limits);
@@ -395,14 +406,9 @@ ServiceAnswer PlanService::find(const std::string& id) {
 }
 
 ServiceAnswer PlanService::export_plan(const std::string& id, const api::ExportQuery& query) {
-  auto row = store_->find(id);
-  if (!row)
-    return problem_answer(api::ErrorCode::kNotFound, "no plan has the id '" + api::echo_ascii(id) + "'");
-  if (row->status != PlanStatus::kDone) {
-    return problem_answer(
-        api::ErrorCode::kConflict,
-        fmt::format("plan '{}' is {}; only a done plan can be exported", row->id, to_string(row->status)));
-  }
+  ServiceAnswer refusal;
+  const auto row = done_plan(id, "exported", refusal);
+  if (!row) return refusal;
   auto rendered = api::render_export(json::parse(row->result), query);
   if (const auto* problem = std::get_if<api::ProblemDetails>(&rendered)) {
     // The stored result is our own document, so this is our bug.

@@ -74,6 +74,9 @@ class PlanService {
   struct JobOutcome;
   enum class CancelReason : int { kNone, kDeleted, kShutdown, kDeadline };
 
+  /// The stored plan `id` when it is done; else nothing, and `refusal`
+  /// is the 404 or the 409 that says it cannot be `use`d ("exported").
+  std::optional<StoredPlan> done_plan(const std::string& id, std::string_view use, ServiceAnswer& refusal);
   ServiceAnswer submit(std::shared_ptr<Job> job);
   ServiceAnswer answer_now(const std::shared_ptr<Job>& job);
   ServiceAnswer answer_later(const std::shared_ptr<Job>& job);

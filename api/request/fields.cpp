@@ -35,6 +35,18 @@ constexpr std::size_t kMaxEchoedKey = 64;
 
 // Text that nlohmann parsed is valid UTF-8, but a document built in code
 // need not be; a message must never throw while it is being written.
+ProblemDetails invalid(Errors& errors, std::string_view what) {
+  const std::size_t count = errors.count();
+  std::vector<FieldError> list = errors.take();
+  const std::string subject = "The " + std::string(what) + " has ";
+  std::string detail = count == 1
+                           ? subject + "1 error: " +
+                                 (list.front().path.empty() ? std::string("the body") : list.front().path) +
+                                 " " + list.front().message + "."
+                           : subject + std::to_string(count) + " errors, listed in errors.";
+  return make_problem(ErrorCode::kInvalidRequest, std::move(detail), std::move(list));
+}
+
 std::string safe_dump(const json& value) {
   return value.dump(-1, ' ', false, json::error_handler_t::replace);
 }

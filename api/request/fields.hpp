@@ -47,6 +47,10 @@ class Errors {
   std::size_t dropped_ = 0;
 };
 
+/// The 422 of a document with these faults: its detail quotes the one
+/// fault, or counts them; `what` names the document ("request", "repair").
+ProblemDetails invalid(Errors& errors, std::string_view what);
+
 // ---- how values appear in messages -----------------------------------
 
 /// Never throws, even on a document built in code with invalid UTF-8.

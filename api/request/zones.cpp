@@ -8,8 +8,12 @@ namespace gridsweep::api::request {
 namespace {
 
 // Bounds that keep a hostile request cheap: the cells of every zone are
-// listed once, and a polygon's test runs over its vertices.
-constexpr std::size_t kMaxZones = 1000;
+// listed once, and a polygon's test runs over its vertices. A repair's
+// remainder lists its swept cells as rectangles, up to one a cell, so the
+// number of zones is bounded by the map's cells and the cells listed in all
+// by a multiple of them.
+constexpr std::size_t kMinZoneLimit = 1000;
+constexpr std::size_t kZoneCellsPerMapCell = 8;
 constexpr std::size_t kMaxPolygonPoints = 10'000;
 
 std::optional<ZoneKind> read_kind(const json& zone, const std::string& path, Errors& errors) {
@@ -158,14 +162,25 @@ std::optional<Zone> read_zone(const json& zone, const std::string& path, const G
 
 std::vector<Zone> parse_zones(const json& zones, const std::string& path, const Grid& grid,
                               const std::optional<MapFrame>& frame, Errors& errors) {
-  if (!zones.is_array() || zones.size() > kMaxZones) {
+  const std::size_t cells = static_cast<std::size_t>(grid.size());
+  const std::size_t max_zones = std::max(kMinZoneLimit, cells);
+  if (!zones.is_array() || zones.size() > max_zones) {
     errors.add(path,
-               "must be an array of at most " + std::to_string(kMaxZones) + " zones, got " + describe(zones));
+               "must be an array of at most " + std::to_string(max_zones) + " zones, got " + describe(zones));
     return {};
   }
   std::vector<Zone> out;
+  std::size_t listed = 0;
   for (std::size_t z = 0; z < zones.size(); ++z) {
-    if (auto zone = read_zone(zones[z], child(path, z), grid, frame, errors)) out.push_back(std::move(*zone));
+    auto zone = read_zone(zones[z], child(path, z), grid, frame, errors);
+    if (!zone) continue;
+    listed += zone->cells.size();
+    if (listed > kZoneCellsPerMapCell * cells) {
+      errors.add(path, "covers more than " + std::to_string(kZoneCellsPerMapCell) +
+                           " times the map's cells in all; merge overlapping zones");
+      return {};
+    }
+    out.push_back(std::move(*zone));
   }
   return out;
 }

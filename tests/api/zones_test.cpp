@@ -69,6 +69,10 @@ TEST(Zones, EachFaultHasItsPointer) {
                        "...] in metres)"));
   EXPECT_TRUE(only_field_error(zoned(json::object()), "/map/zones",
                                "must be an array of at most 1000 zones, got an object"));
+  json overlapping = json::array();
+  for (int z = 0; z < 9; ++z) overlapping.push_back({{"kind", "skip"}, {"cells", {{0, 0}, {3, 5}}}});
+  EXPECT_TRUE(only_field_error(zoned(overlapping), "/map/zones",
+                               "covers more than 8 times the map's cells in all; merge overlapping zones"));
   const auto unknown = field_errors(zoned({{{"kind", "skip"}, {"cells", {{1, 1}, {1, 1}}}, {"kidn", 1}}}));
   ASSERT_EQ(unknown.size(), 1U);
   EXPECT_EQ(unknown[0].path, "/map/zones/0/kidn");

@@ -10,19 +10,6 @@ namespace {
 
 using nlohmann::json;
 
-void expect_schema(const std::string& body, const std::string& schema) {
-  const auto errors = schema_errors(json::parse(body), schema);
-  EXPECT_TRUE(errors.empty()) << schema << ": " << (errors.empty() ? "" : errors.front()) << "\n"
-                              << body.substr(0, 400);
-}
-
-void expect_problem(const httplib::Result& answer, int status) {
-  ASSERT_TRUE(answer) << "no answer";
-  EXPECT_EQ(answer->status, status) << answer->body;
-  EXPECT_EQ(answer->get_header_value("Content-Type"), "application/problem+json");
-  expect_schema(answer->body, "Problem");
-}
-
 const std::vector<std::string> kMap{"......", "..##..", "......"};
 
 std::string plan_of_two(httplib::Client& client) {
@@ -47,7 +34,7 @@ TEST_F(Repairs, ARepairIsANewPlanThatTheOriginalLists) {
   auto answer = client.Post("/v1/plans/" + id + "/repair", kRepair, "application/json");
   ASSERT_TRUE(answer);
   ASSERT_EQ(answer->status, 200) << answer->body;
-  expect_schema(answer->body, "PlanResponse");
+  expect_conforms(answer->body, "PlanResponse");
   const json repaired = json::parse(answer->body);
   const std::string repair_id = repaired["id"];
   EXPECT_NE(repair_id, id);
@@ -57,10 +44,10 @@ TEST_F(Repairs, ARepairIsANewPlanThatTheOriginalLists) {
   EXPECT_TRUE(repaired["metrics"]["reassigned_cells"].is_number_integer());
 
   const json original = json::parse(client.Get("/v1/plans/" + id)->body);
-  expect_schema(original.dump(), "PlanRecord");
+  expect_conforms(original.dump(), "PlanRecord");
   EXPECT_EQ(original["repairs"], json::array({repair_id}));
   const json record = json::parse(client.Get("/v1/plans/" + repair_id)->body);
-  expect_schema(record.dump(), "PlanRecord");
+  expect_conforms(record.dump(), "PlanRecord");
   EXPECT_EQ(record["repair_of"], id);
   // The stored request is the remainder: a plan request of its own, from
   // r1's current cell.
@@ -92,12 +79,13 @@ TEST_F(Repairs, RefusalsChangeNothingStored) {
   auto client = server_.client();
   const std::string id = plan_of_two(client);
   const std::string before = client.Get("/v1/plans/" + id)->body;
-  expect_problem(client.Post("/v1/plans/no-such-plan/repair", kRepair, "application/json"), 404);
-  expect_problem(client.Post("/v1/plans/" + id + "/repair", kRepair, "text/plain"), 415);
-  expect_problem(client.Post("/v1/plans/" + id + "/repair", "{\"robots\": ", "application/json"), 400);
+  expect_problem_document(client.Post("/v1/plans/no-such-plan/repair", kRepair, "application/json"), 404);
+  expect_problem_document(client.Post("/v1/plans/" + id + "/repair", kRepair, "text/plain"), 415);
+  expect_problem_document(client.Post("/v1/plans/" + id + "/repair", "{\"robots\": ", "application/json"),
+                          400);
   auto invalid = client.Post("/v1/plans/" + id + "/repair", R"({"robots": [{"id": "r1", "progress": 0}]})",
                              "application/json");
-  expect_problem(invalid, 422);
+  expect_problem_document(invalid, 422);
   const json errors = json::parse(invalid->body)["errors"];
   ASSERT_EQ(errors.size(), 2U) << invalid->body;
   EXPECT_EQ(errors[0]["path"], "/robots/0/progress");
@@ -106,20 +94,18 @@ TEST_F(Repairs, RefusalsChangeNothingStored) {
       "/v1/plans/" + id + "/repair",
       R"({"robots": [{"id": "r1", "progress": 1, "status": "failed"}, {"id": "r2", "progress": 1, "status": "failed"}]})",
       "application/json");
-  expect_problem(everyone_failed, 422);
+  expect_problem_document(everyone_failed, 422);
   EXPECT_NE(everyone_failed->body.find("leaves no robot to sweep the 14 cells left"), std::string::npos)
       << everyone_failed->body;
-  expect_problem(client.Get("/v1/plans/" + id + "/repair"), 405);
+  expect_problem_document(client.Get("/v1/plans/" + id + "/repair"), 405);
   EXPECT_EQ(client.Get("/v1/plans/" + id)->body, before);
   EXPECT_EQ(json::parse(client.Get("/v1/plans")->body)["plans"].size(), 1U);
 }
 
 TEST(RepairsWhileBusy, APlanThatIsNotDoneIs409) {
   TempDir dir;
-  ServerConfig config = test_config(dir.path());
-  config.workers = 1;
   const HeldPlanner held;
-  TestServer server(config, held.planner());
+  TestServer server(test_config(dir.path()), held.planner());
   auto client = server.client();
   auto running = client.Post("/v1/plans", {{"Prefer", "respond-async"}}, plan_body(kMap, {{0, 0}, {2, 5}}),
                              "application/json");
@@ -127,7 +113,7 @@ TEST(RepairsWhileBusy, APlanThatIsNotDoneIs409) {
   ASSERT_TRUE(held.wait_started());
   const std::string id = json::parse(running->body)["id"];
   auto answer = client.Post("/v1/plans/" + id + "/repair", kRepair, "application/json");
-  expect_problem(answer, 409);
+  expect_problem_document(answer, 409);
   EXPECT_NE(json::parse(answer->body)["detail"].get<std::string>().find("only a done plan can be repaired"),
             std::string::npos);
   held.release();

@@ -13,21 +13,6 @@ namespace {
 
 using nlohmann::json;
 
-void expect_schema(const std::string& body, const std::string& schema) {
-  const json value = json::parse(body);
-  const auto errors = schema_errors(value, schema);
-  EXPECT_TRUE(errors.empty()) << schema << ": " << (errors.empty() ? "" : errors.front()) << "\n"
-                              << body.substr(0, 400);
-}
-
-void expect_problem(const httplib::Result& answer, int status) {
-  ASSERT_TRUE(answer) << "no answer";
-  EXPECT_EQ(answer->status, status) << answer->body;
-  EXPECT_EQ(answer->get_header_value("Content-Type"), "application/problem+json");
-  expect_schema(answer->body, "Problem");
-  EXPECT_EQ(json::parse(answer->body)["status"], status);
-}
-
 class Routes : public ::testing::Test {
  protected:
   Routes() : server_(test_config(dir_.path())) {}
@@ -59,11 +44,11 @@ TEST_F(Routes, HealthAndReadiness) {
   auto health = client.Get("/healthz");
   ASSERT_TRUE(health);
   EXPECT_EQ(health->status, 200);
-  expect_schema(health->body, "Status");
+  expect_conforms(health->body, "Status");
   auto ready = client.Get("/readyz");
   ASSERT_TRUE(ready);
   EXPECT_EQ(ready->status, 200);
-  expect_schema(ready->body, "Status");
+  expect_conforms(ready->body, "Status");
 }
 
 TEST_F(Routes, SyncPlanIsAnsweredStoredAndListed) {
@@ -73,7 +58,7 @@ TEST_F(Routes, SyncPlanIsAnsweredStoredAndListed) {
   ASSERT_TRUE(answer);
   ASSERT_EQ(answer->status, 200) << answer->body;
   EXPECT_EQ(answer->get_header_value("X-Request-Id"), "test-123");
-  expect_schema(answer->body, "PlanResponse");
+  expect_conforms(answer->body, "PlanResponse");
   const json plan = json::parse(answer->body);
   EXPECT_EQ(plan_response_violation(body, plan), "");
   const std::string id = plan["id"];
@@ -82,7 +67,7 @@ TEST_F(Routes, SyncPlanIsAnsweredStoredAndListed) {
   auto stored = client.Get("/v1/plans/" + id);
   ASSERT_TRUE(stored);
   ASSERT_EQ(stored->status, 200);
-  expect_schema(stored->body, "PlanRecord");
+  expect_conforms(stored->body, "PlanRecord");
   const json record = json::parse(stored->body);
   EXPECT_EQ(record["status"], "done");
   EXPECT_EQ(record["request"], json::parse(body));
@@ -92,7 +77,7 @@ TEST_F(Routes, SyncPlanIsAnsweredStoredAndListed) {
   auto listed = client.Get("/v1/plans?limit=5");
   ASSERT_TRUE(listed);
   ASSERT_EQ(listed->status, 200);
-  expect_schema(listed->body, "PlanList");
+  expect_conforms(listed->body, "PlanList");
   const json list = json::parse(listed->body);
   ASSERT_EQ(list["plans"].size(), 1u);
   EXPECT_EQ(list["plans"][0]["id"], id);
@@ -114,8 +99,8 @@ TEST_F(Routes, ListIsNewestFirstAndHonoursLimit) {
   ASSERT_EQ(list.size(), 2u);
   EXPECT_EQ(list[0]["id"], ids[2]);
   EXPECT_EQ(list[1]["id"], ids[1]);
-  expect_problem(client.Get("/v1/plans?limit=0"), 400);
-  expect_problem(client.Get("/v1/plans?limit=abc"), 400);
+  expect_problem_document(client.Get("/v1/plans?limit=0"), 400);
+  expect_problem_document(client.Get("/v1/plans?limit=abc"), 400);
 }
 
 TEST_F(Routes, AsyncPlanIsAcceptedThenDone) {
@@ -124,11 +109,11 @@ TEST_F(Routes, AsyncPlanIsAcceptedThenDone) {
   auto answer = client.Post("/v1/plans", {{"Prefer", "respond-async"}}, body, "application/json");
   ASSERT_TRUE(answer);
   ASSERT_EQ(answer->status, 202) << answer->body;
-  expect_schema(answer->body, "Accepted");
+  expect_conforms(answer->body, "Accepted");
   const std::string id = json::parse(answer->body)["id"];
   EXPECT_EQ(answer->get_header_value("Location"), "/v1/plans/" + id);
   const json record = wait_finished(client, id);
-  expect_schema(record.dump(), "PlanRecord");
+  expect_conforms(record.dump(), "PlanRecord");
   ASSERT_EQ(record["status"], "done") << record.dump();
   EXPECT_EQ(plan_response_violation(body, record["result"]), "");
 }
@@ -141,23 +126,23 @@ TEST_F(Routes, DeleteRemovesAPlan) {
   auto deleted = client.Delete("/v1/plans/" + id);
   ASSERT_TRUE(deleted);
   EXPECT_EQ(deleted->status, 204);
-  expect_problem(client.Get("/v1/plans/" + id), 404);
-  expect_problem(client.Delete("/v1/plans/" + id), 404);
+  expect_problem_document(client.Get("/v1/plans/" + id), 404);
+  expect_problem_document(client.Delete("/v1/plans/" + id), 404);
 }
 
 TEST_F(Routes, ClientErrorsAreProblems) {
   auto client = server_.client();
-  expect_problem(client.Post("/v1/plans", small_plan_body(), "text/plain"), 415);
-  expect_problem(client.Post("/v1/plans", "{\"map\": ", "application/json"), 400);
+  expect_problem_document(client.Post("/v1/plans", small_plan_body(), "text/plain"), 415);
+  expect_problem_document(client.Post("/v1/plans", "{\"map\": ", "application/json"), 400);
   // A start on an obstacle: semantically invalid.
   auto invalid = client.Post("/v1/plans", plan_body({"..", ".#"}, {{1, 1}}), "application/json");
-  expect_problem(invalid, 422);
+  expect_problem_document(invalid, 422);
   EXPECT_FALSE(json::parse(invalid->body)["errors"].empty());
-  expect_problem(client.Get("/v1/plans/no-such-plan"), 404);
-  expect_problem(client.Get("/v1/nothing"), 404);
-  expect_problem(client.Get("/no-such-file.html"), 404);
+  expect_problem_document(client.Get("/v1/plans/no-such-plan"), 404);
+  expect_problem_document(client.Get("/v1/nothing"), 404);
+  expect_problem_document(client.Get("/no-such-file.html"), 404);
   auto put = client.Put("/v1/plans", "{}", "application/json");
-  expect_problem(put, 405);
+  expect_problem_document(put, 405);
   EXPECT_EQ(put->get_header_value("Allow"), "GET, POST");
 }
 
@@ -167,7 +152,7 @@ TEST(RoutesLimits, BodyBeyondTheLimitIs413) {
   config.max_body_bytes = 2048;
   TestServer server(config);
   auto answer = server.client().Post("/v1/plans", large_plan_body(64, 2, 1000), "application/json");
-  expect_problem(answer, 413);
+  expect_problem_document(answer, 413);
 }
 
 TEST_F(Routes, MetricsAreNamedAndCount) {
@@ -243,7 +228,7 @@ TEST(RoutesWeb, ServesTheWebDirectorySafely) {
   auto example = client.Get("/examples/a.json");
   ASSERT_TRUE(example && example->status == 200);
   EXPECT_EQ(example->get_header_value("Content-Type"), "application/json");
-  expect_problem(client.Get("/.secret"), 404);
+  expect_problem_document(client.Get("/.secret"), 404);
   // Traversal, raw and percent-encoded, never leaves the web directory.
   for (const char* target : {"/../outside.txt", "/%2e%2e/outside.txt", "/examples/../../outside.txt",
                              "/..%2foutside.txt", "/.secret"}) {
@@ -263,7 +248,7 @@ TEST_F(Routes, InternalErrorsLeakNothing) {
   ASSERT_EQ(sqlite3_exec(db, "DROP TABLE plans", nullptr, nullptr, nullptr), SQLITE_OK);
   sqlite3_close(db);
   auto answer = server_.client().Get("/v1/plans/anything");
-  expect_problem(answer, 500);
+  expect_problem_document(answer, 500);
   EXPECT_EQ(answer->body.find("sqlite"), std::string::npos);
   EXPECT_EQ(answer->body.find("no such table"), std::string::npos);
   EXPECT_FALSE(answer->has_header("EXCEPTION_WHAT"));

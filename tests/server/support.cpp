@@ -1,5 +1,7 @@
 #include "support.hpp"
 
+#include <gtest/gtest.h>
+
 #include <arpa/inet.h>
 #include <netinet/in.h>
 #include <poll.h>
@@ -382,6 +384,20 @@ std::string plan_response_violation(const std::string& request_body, const json&
   }
   if (response.at("metrics").at("llp") != llp) return "metrics.llp is not the longest path";
   return "";
+}
+
+void expect_conforms(const std::string& body, const std::string& schema_name) {
+  const auto errors = schema_errors(nlohmann::json::parse(body), schema_name);
+  EXPECT_TRUE(errors.empty()) << schema_name << ": " << (errors.empty() ? "" : errors.front()) << "\n"
+                              << body.substr(0, 400);
+}
+
+void expect_problem_document(const httplib::Result& answer, int status) {
+  ASSERT_TRUE(answer) << "no answer";
+  EXPECT_EQ(answer->status, status) << answer->body;
+  EXPECT_EQ(answer->get_header_value("Content-Type"), "application/problem+json");
+  expect_conforms(answer->body, "Problem");
+  EXPECT_EQ(nlohmann::json::parse(answer->body)["status"], status);
 }
 
 }  // namespace gridsweep::server::testing

@@ -123,6 +123,12 @@ int open_socket(int port);
 /// allOf, type, enum, required, properties, items. Empty means it conforms.
 std::vector<std::string> schema_errors(const nlohmann::json& value, const std::string& schema_name);
 
+/// Expects the JSON text `body` to conform to the schema `schema_name`.
+void expect_conforms(const std::string& body, const std::string& schema_name);
+/// Expects a problem document (application/problem+json, schema Problem)
+/// with this status.
+void expect_problem_document(const httplib::Result& answer, int status);
+
 /// The reason a plan response breaks a rule of DESIGN.md, empty when valid.
 std::string plan_response_violation(const std::string& request_body, const nlohmann::json& response);
 
