@@ -112,6 +112,53 @@ Plan plan_every_free_cell(const Problem& problem, const PlanOptions& options, co
   return out;
 }
 
+/// A plan of the free cells of `over`, cut down to the cells to cover of
+/// `problem` (fit_to_cover), with its figures.
+Plan cut_down(const Problem& problem, const Problem& over, const PlanOptions& options,
+              const Deadline& deadline, Clock::time_point t0) {
+  Plan out = plan_every_free_cell(over, options, deadline, t0);
+  const auto t1 = Clock::now();
+  fit_to_cover(problem, out.partition, out.paths);
+  out.timings.path_ms += ms_since(t1);
+  compute_metrics(problem, out);
+  return out;
+}
+
+bool shorter(const Plan& a, const Plan& b) {
+  if (a.metrics.llp != b.metrics.llp) return a.metrics.llp < b.metrics.llp;
+  return a.metrics.tpt < b.metrics.tpt;
+}
+
+/// Cells that need no cover are passable. Two plans are made and the
+/// shorter kept (then the one with fewer turns): one over the cells to
+/// cover and the ways that join them to the starts (cells_not_needed
+/// blocked), whose partition balances the cells to cover, and one over
+/// every free cell, whose sub-areas are rounder; each is cut down to the
+/// cells to cover. Neither wins everywhere; see docs/decisions/0007. The
+/// first may take half the time left; when it misses that, the second
+/// alone is kept, and when the second misses the deadline, the first.
+Plan plan_to_cover(const Problem& problem, const PlanOptions& options, const Deadline& deadline,
+                   Clock::time_point t0) {
+  std::optional<Plan> joined;
+  const Deadline half =
+      deadline.at() == Deadline::Clock::time_point::max()
+          ? deadline
+          : deadline.sooner(Deadline::Clock::now() + (deadline.at() - Deadline::Clock::now()) / 2);
+  try {
+    const Problem needed(problem.grid().with_blocked(cells_not_needed(problem)), problem.robots());
+    joined = cut_down(problem, needed, options, half, t0);
+  } catch (const DeadlineExceeded&) {
+    if (deadline.passed()) throw;
+  }
+  try {
+    Plan every = cut_down(problem, Problem(problem.grid(), problem.robots()), options, deadline, t0);
+    if (!joined || shorter(every, *joined)) return every;
+  } catch (const DeadlineExceeded&) {
+    if (!joined) throw;
+  }
+  return std::move(*joined);
+}
+
 }  // namespace
 
 Plan plan(const Problem& requested, const PlanOptions& options, const Deadline& deadline) {
@@ -120,21 +167,8 @@ Plan plan(const Problem& requested, const PlanOptions& options, const Deadline& 
   const std::optional<Problem> reduced = without_unreachable(requested, unreachable, options.unreachable);
   const Problem& problem = reduced ? *reduced : requested;
 
-  // Cells that need no cover are still passable: the stages share out and
-  // cover every free cell, and the paths are then cut down to the cells to
-  // cover (fit_to_cover). The refinement thus balances paths over all free
-  // cells, not only the cells to cover; see docs/decisions/0019.
-  Plan out;
-  if (problem.covers_every_free_cell()) {
-    out = plan_every_free_cell(problem, options, deadline, t0);
-  } else {
-    const Problem passable(problem.grid(), problem.robots());
-    out = plan_every_free_cell(passable, options, deadline, t0);
-    const auto t1 = Clock::now();
-    fit_to_cover(problem, out.partition, out.paths);
-    out.timings.path_ms += ms_since(t1);
-  }
-
+  Plan out = problem.covers_every_free_cell() ? plan_every_free_cell(problem, options, deadline, t0)
+                                              : plan_to_cover(problem, options, deadline, t0);
   compute_metrics(problem, out);
   out.metrics.unreachable_cells = static_cast<int>(unreachable.size());
   const std::vector<Violation> violations = validate(problem, out);

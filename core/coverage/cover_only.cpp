@@ -4,6 +4,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdlib>
+#include <deque>
 
 namespace gridsweep {
 
@@ -114,6 +115,88 @@ void fit_to_cover(const Problem& problem, Partition& partition, std::vector<Cove
     for (const Cell cell : paths[r].cells)
       partition.owner[static_cast<std::size_t>(grid.index(cell))] = static_cast<int>(r);
   }
+}
+
+namespace {
+
+/// Marks every cell to cover and start in the 4-connected part of `seed`
+/// through cells to cover and starts as joined, queueing each at the front.
+void join_part(const Problem& problem, int seed, std::vector<bool>& joined, std::vector<bool>& seen,
+               std::vector<int>& parent, std::deque<int>& queue) {
+  const Grid& grid = problem.grid();
+  std::vector<int> stack{seed};
+  joined[static_cast<std::size_t>(seed)] = true;
+  std::array<int, 4> next{};
+  while (!stack.empty()) {
+    const int cell = stack.back();
+    stack.pop_back();
+    parent[static_cast<std::size_t>(cell)] = -1;
+    seen[static_cast<std::size_t>(cell)] = true;
+    queue.push_front(cell);
+    const int count = grid.free_neighbours(cell, next);
+    for (int k = 0; k < count; ++k) {
+      const int n = next[static_cast<std::size_t>(k)];
+      if (joined[static_cast<std::size_t>(n)] || !problem.to_cover(n)) continue;
+      joined[static_cast<std::size_t>(n)] = true;
+      stack.push_back(n);
+    }
+  }
+}
+
+}  // namespace
+
+std::vector<int> cells_not_needed(const Problem& problem) {
+  const Grid& grid = problem.grid();
+  const auto size = static_cast<std::size_t>(grid.size());
+  std::vector<bool> joined(size, false);
+  std::vector<bool> seen(size, false);
+  std::vector<int> parent(size, -1);
+  // A breadth-first search from every joined cell at once: joined cells are
+  // at distance 0 (the front of the queue), so a part it reaches is joined
+  // by a shortest way from all that is joined so far, and the search goes on
+  // from the new cells without starting again.
+  std::deque<int> queue;
+  for (const int start : problem.start_indices()) {
+    if (!joined[static_cast<std::size_t>(start)]) {
+      joined[static_cast<std::size_t>(start)] = true;
+      parent[static_cast<std::size_t>(start)] = -1;
+      seen[static_cast<std::size_t>(start)] = true;
+      queue.push_front(start);
+      if (problem.to_cover(start)) {
+        joined[static_cast<std::size_t>(start)] = false;
+        join_part(problem, start, joined, seen, parent, queue);
+      }
+    }
+  }
+  std::array<int, 4> next{};
+  while (!queue.empty()) {
+    const int cell = queue.front();
+    queue.pop_front();
+    const int count = grid.free_neighbours(cell, next);
+    for (int k = 0; k < count; ++k) {
+      const int n = next[static_cast<std::size_t>(k)];
+      if (joined[static_cast<std::size_t>(n)]) continue;
+      if (problem.to_cover(n)) {
+        // A part not joined yet: join the way here, then the part.
+        for (int way = cell; way != -1 && !joined[static_cast<std::size_t>(way)];
+             way = parent[static_cast<std::size_t>(way)]) {
+          joined[static_cast<std::size_t>(way)] = true;
+          queue.push_front(way);
+        }
+        join_part(problem, n, joined, seen, parent, queue);
+        continue;
+      }
+      if (seen[static_cast<std::size_t>(n)]) continue;
+      seen[static_cast<std::size_t>(n)] = true;
+      parent[static_cast<std::size_t>(n)] = cell;
+      queue.push_back(n);
+    }
+  }
+  std::vector<int> out;
+  for (int i = 0; i < grid.size(); ++i) {
+    if (grid.is_free(i) && !joined[static_cast<std::size_t>(i)]) out.push_back(i);
+  }
+  return out;
 }
 
 }  // namespace gridsweep

@@ -16,4 +16,12 @@ namespace gridsweep {
 /// their starts; no path grows longer.
 void fit_to_cover(const Problem& problem, Partition& partition, std::vector<CoveragePath>& paths);
 
+/// The free cells a plan of `problem` can do without: those outside the
+/// cells to cover, the starts, and the ways (through cells that need no
+/// cover) that join each connected part of them to a part that holds a
+/// start. Each way is a shortest one from the parts already joined, so the
+/// parts are joined greedily, nearest first. Every cell to cover must be
+/// reachable from a start.
+std::vector<int> cells_not_needed(const Problem& problem);
+
 }  // namespace gridsweep

@@ -8,6 +8,7 @@
 #include <set>
 
 #include "core/breadth_first.hpp"
+#include "core/coverage/cover_only.hpp"
 #include "core/metrics.hpp"
 #include "core/planner.hpp"
 #include "tests/property_count.hpp"
@@ -187,6 +188,29 @@ TEST(CoverMask, CutOffCellsToCoverFollowThePolicy) {
   const Plan result = plan(problem, options);
   EXPECT_EQ(result.metrics.unreachable_cells, 3);
   EXPECT_EQ(result.metrics.free_cells, 4);
+}
+
+TEST(CoverMask, OnlyTheWaysToTheCellsToCoverAreNeeded) {
+  // Rows 1-3 need no cover; the cells to cover of row 4 are joined to the
+  // start's row by one shortest way, three cells down a column.
+  const Problem drawn = drawn_problem("0....\n.....\n.....\n.....\n.....\n");
+  std::vector<bool> skip(25, false);
+  for (int i = 5; i < 20; ++i) skip[static_cast<std::size_t>(i)] = true;
+  const Problem problem(drawn.grid(), drawn.robots(), skip);
+  const std::vector<int> dropped = cells_not_needed(problem);
+  ASSERT_EQ(dropped.size(), 12U);
+  std::vector<int> kept;
+  for (int i = 5; i < 20; ++i) {
+    if (std::count(dropped.begin(), dropped.end(), i) == 0) kept.push_back(i);
+  }
+  ASSERT_EQ(kept.size(), 3U);
+  EXPECT_EQ(kept[1] - kept[0], 5);
+  EXPECT_EQ(kept[2] - kept[1], 5);
+  const Plan result = plan(problem, {});
+  ASSERT_TRUE(is_valid_plan(problem, result));
+  // Row 0, the way down and row 4 at the least; back along a row at the most.
+  EXPECT_GE(result.metrics.llp, 5 + 3 + 5);
+  EXPECT_LE(result.metrics.llp, 5 + 4 + 3 + 5 + 4);
 }
 
 }  // namespace
