@@ -21,7 +21,7 @@ using request::find_field;
 struct PlannedRobot {
   std::string id;
   std::vector<Cell> path;
-  json entry;  ///< the robot as the stored request gives it
+  const json* entry = nullptr;  ///< the robot as the stored request gives it
 };
 
 /// What the repair body says of one robot of the plan.
@@ -54,7 +54,7 @@ std::optional<std::vector<PlannedRobot>> planned_robots(const json& request, con
     robot.id = (*robots)[r].at("id").get<std::string>();
     for (const json& cell : (*robots)[r].at("path"))
       robot.path.push_back({cell.at(0).get<int>(), cell.at(1).get<int>()});
-    robot.entry = (*given)[r];
+    robot.entry = &(*given)[r];
     if (robot.path.empty()) return std::nullopt;
     out.push_back(std::move(robot));
   }
@@ -133,6 +133,7 @@ RepairRobots read_robots(const json& list, const std::vector<PlannedRobot>& plan
       out.joining.push_back({static_cast<int>(k), item});
     } else {
       std::vector<std::string> ids;
+      ids.reserve(planned.size());
       for (const PlannedRobot& robot : planned) ids.push_back(display_id(robot.id));
       errors.add(child(path, "id"), "names robot " + display_id(name) + ", which is not in the plan (" +
                                         request::join(ids) + "); a robot that joins gives its start");
@@ -275,7 +276,7 @@ class Builder {
       }
       if (p.failed) continue;
       const Cell at = planned[r].path[static_cast<std::size_t>(p.progress - 1)];
-      json entry = planned[r].entry;
+      json entry = *planned[r].entry;
       entry.erase("position");
       entry["start"] = json::array({at.row, at.col});
       robots.push_back(std::move(entry));

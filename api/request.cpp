@@ -57,6 +57,7 @@ std::optional<std::vector<Zone>> map_zones(const json& body, const Grid& grid,
   if (it == map.end()) return std::vector<Zone>{};
   std::vector<Zone> zones = request::parse_zones(*it, "/map/zones", grid, frame, errors);
   std::vector<Cell> starts;
+  starts.reserve(robots.size());
   for (const Robot& robot : robots) starts.push_back(robot.start);
   if (!request::check_zones_clear(zones, grid, robots, starts, "start", errors)) return std::nullopt;
   return zones;
