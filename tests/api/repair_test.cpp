@@ -307,5 +307,31 @@ TEST(Repair, EachFaultIsA422AtItsPointer) {
             "/zone:");
 }
 
+TEST(Repair, OnAMapInMetresRobotsJoinByPositionAndZonesArePolygons) {
+  // 6x6 cells of 1 m from the origin; row 0 is the top (y from 5 to 6).
+  const json request = {{"map",
+                         {{"occupancy",
+                           {{"width", 6},
+                            {"height", 6},
+                            {"resolution", 1.0},
+                            {"origin", {0.0, 0.0, 0.0}},
+                            {"data", std::vector<int>(36, 0)}}}}},
+                        {"robots", {{{"id", "r1"}, {"position", {{"x", 0.5}, {"y", 5.5}}}}}}};
+  const Stored stored = planned(request);
+  const json body = {
+      {"robots", {{{"id", "r1"}, {"progress", 4}}, {{"id", "r2"}, {"position", {{"x", 5.5}, {"y", 0.5}}}}}},
+      {"zones", {{{"kind", "no_go"}, {"polygon", {{2.0, 2.0}, {4.0, 2.0}, {4.0, 4.0}, {2.0, 4.0}}}}}}};
+  const Repaired out = repaired(stored, body);
+  ASSERT_EQ(out.plan.paths.size(), 2U);
+  EXPECT_EQ(out.plan.paths[1].cells.front(), (Cell{5, 5}));
+  // The 2x2 no-go square (centres (2.5, 2.5) to (3.5, 3.5)) is off every path.
+  for (const auto& path : out.plan.paths) {
+    for (const Cell cell : path.cells)
+      EXPECT_FALSE(cell.row >= 2 && cell.row <= 3 && cell.col >= 2 && cell.col <= 3);
+  }
+  EXPECT_EQ(out.plan.metrics.free_cells, 36 - 4 - 4);
+  EXPECT_TRUE(out.response.contains("map_frame"));
+}
+
 }  // namespace
 }  // namespace gridsweep::api::testing
