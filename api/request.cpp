@@ -9,6 +9,7 @@
 #include "api/request/map.hpp"
 #include "api/request/options.hpp"
 #include "api/request/robots.hpp"
+#include "api/request/zones.hpp"
 
 namespace gridsweep::api {
 
@@ -25,6 +26,7 @@ using request::ParsedMap;
 using request::ParsedOptions;
 using request::ParsedRobots;
 using request::reject_unknown_fields;
+using request::Zone;
 
 constexpr std::size_t kUnreachableExamples = 5;
 
@@ -45,16 +47,23 @@ void check_reachability(const Problem& problem, bool world, Errors& errors) {
                          remedy + ", or set options.unreachable to \"ignore\"");
 }
 
-ProblemDetails invalid_request(Errors& errors) {
-  const std::size_t count = errors.count();
-  std::vector<FieldError> list = errors.take();
-  std::string detail = count == 1
-                           ? "The request has 1 error: " +
-                                 (list.front().path.empty() ? std::string("the body") : list.front().path) +
-                                 " " + list.front().message + "."
-                           : "The request has " + std::to_string(count) + " errors, listed in errors.";
-  return make_problem(ErrorCode::kInvalidRequest, std::move(detail), std::move(list));
+/// The zones of /map; none when a no-go zone covers a start, the one fault
+/// that leaves no problem to build.
+std::optional<std::vector<Zone>> map_zones(const json& body, const Grid& grid,
+                                           const std::optional<MapFrame>& frame,
+                                           const std::vector<Robot>& robots, Errors& errors) {
+  const json& map = body.at("map");
+  const auto it = map.find("zones");
+  if (it == map.end()) return std::vector<Zone>{};
+  std::vector<Zone> zones = request::parse_zones(*it, "/map/zones", grid, frame, errors);
+  std::vector<Cell> starts;
+  starts.reserve(robots.size());
+  for (const Robot& robot : robots) starts.push_back(robot.start);
+  if (!request::check_zones_clear(zones, grid, robots, starts, "start", errors)) return std::nullopt;
+  return zones;
 }
+
+ProblemDetails invalid_request(Errors& errors) { return request::invalid(errors, "request"); }
 
 }  // namespace
 
@@ -83,7 +92,9 @@ ParseResult parse_plan_request(const json& body, const RequestLimits& limits) {
       parse_options(options_it == body.end() ? nullptr : &*options_it, limits, errors);
 
   if (!map.grid || robots.robots.empty()) return invalid_request(errors);
-  Problem problem(std::move(*map.grid), std::move(robots.robots));
+  const auto zones = map_zones(body, *map.grid, map.frame, robots.robots, errors);
+  if (!zones) return invalid_request(errors);
+  Problem problem = request::with_zones(*map.grid, std::move(robots.robots), *zones);
   if (options.unreachable_valid && options.plan.unreachable == UnreachablePolicy::kReject) {
     check_reachability(problem, map.world, errors);
   }
@@ -127,7 +138,8 @@ ProblemDetails malformed(std::string message) {
 
 }  // namespace
 
-ParseResult parse_plan_request(std::string_view body, const RequestLimits& limits) {
+std::variant<nlohmann::json, ProblemDetails> parse_json_body(std::string_view body,
+                                                             const RequestLimits& limits) {
   // nlohmann builds the document as it parses; the callback refuses a
   // container that would nest deeper than the limit before it is opened,
   // so hostile nesting costs nothing.
@@ -139,9 +151,8 @@ ParseResult parse_plan_request(std::string_view body, const RequestLimits& limit
     }
     return true;
   };
-  json document;
   try {
-    document = json::parse(body.begin(), body.end(), refuse_deep);
+    return json::parse(body.begin(), body.end(), refuse_deep);
   } catch (const TooDeep&) {
     return malformed("it nests deeper than the limit of " + std::to_string(max_depth) + " levels");
   } catch (const json::parse_error& error) {
@@ -150,7 +161,12 @@ ParseResult parse_plan_request(std::string_view body, const RequestLimits& limit
   } catch (const json::exception&) {
     return malformed("it holds a number too large to represent");
   }
-  return parse_plan_request(document, limits);
+}
+
+ParseResult parse_plan_request(std::string_view body, const RequestLimits& limits) {
+  auto document = parse_json_body(body, limits);
+  if (auto* problem = std::get_if<ProblemDetails>(&document)) return std::move(*problem);
+  return parse_plan_request(std::get<json>(document), limits);
 }
 
 }  // namespace gridsweep::api

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <optional>
 
+#include "core/coverage/cover_only.hpp"
 #include "core/coverage/istc.hpp"
 #include "core/metrics.hpp"
 #include "core/partition/balanced_voronoi.hpp"
@@ -68,18 +69,103 @@ std::vector<CoveragePath> plan_paths(const Problem& problem, const Partition& pa
   return paths;
 }
 
-/// Unreachable free cells become obstacles when the client said to ignore
-/// them, so that every stage after this sees a fully reachable problem.
+/// Unreachable cells to cover become obstacles when the client said to
+/// ignore them, and so do unreachable cells that need no cover (no robot
+/// could go there, and none has to), so that every stage after this sees a
+/// fully reachable problem.
 std::optional<Problem> without_unreachable(const Problem& problem, const std::vector<int>& unreachable,
                                            UnreachablePolicy policy) {
-  if (unreachable.empty()) return std::nullopt;
-  switch (policy) {
-    case UnreachablePolicy::kReject:
-      throw UnreachableCells(unreachable.size(), problem.grid().cell(unreachable.front()));
-    case UnreachablePolicy::kIgnore:
-      return Problem(problem.grid().with_blocked(unreachable), problem.robots());
+  std::vector<int> skipped = problem.unreachable_skipped_cells();
+  if (unreachable.empty() && skipped.empty()) return std::nullopt;
+  if (!unreachable.empty() && policy == UnreachablePolicy::kReject)
+    throw UnreachableCells(unreachable.size(), problem.grid().cell(unreachable.front()));
+  skipped.insert(skipped.end(), unreachable.begin(), unreachable.end());
+  return Problem(problem.grid().with_blocked(skipped), problem.robots(), problem.no_cover());
+}
+
+/// The partition, paths and refinement of a problem whose free cells are
+/// all to cover.
+Plan plan_every_free_cell(const Problem& problem, const PlanOptions& options, const Deadline& deadline,
+                          Clock::time_point t0) {
+  Plan out;
+  out.options = options;
+  // A refinement that will search its compact split alone (large maps)
+  // gets that split as its first plan, instead of a partition it would
+  // only keep as a fallback. The split is anytime: it may spend a third of
+  // the time left, so that its paths and a search still fit before the
+  // deadline.
+  const bool compact_first = options.refine && !refine_searches_partition(problem, options);
+  out.partition = compact_first ? partition_balanced_voronoi(problem, a_third_of(deadline))
+                                : make_partition(problem, options, deadline);
+  out.timings.partition_ms = ms_since(t0);
+
+  // The compact split's paths are the refinement's to plan (its planners
+  // cut each sub-area out of the map); a path stage over the whole map for
+  // each robot would only be planned again.
+  const auto t1 = Clock::now();
+  if (!compact_first) out.paths = plan_paths(problem, out.partition, options, deadline);
+  out.timings.path_ms = ms_since(t1);
+
+  RefineStats refined;
+  if (options.refine) {
+    const auto t2 = Clock::now();
+    out = refine(problem, out, options, deadline, &refined,
+                 compact_first ? GivenPartition::kCompact : GivenPartition::kPartitioner);
+    out.timings.refine_ms = ms_since(t2);
   }
-  return std::nullopt;
+  out.metrics.compact_first = compact_first;
+  if (options.refine) {
+    out.metrics.refine_stopped_by = refined.stopped_by;
+    out.metrics.refine_iterations_run = refined.iterations;
+  }
+  return out;
+}
+
+/// A plan of the free cells of `over`, cut down to the cells to cover of
+/// `problem` (fit_to_cover), with its figures.
+Plan cut_down(const Problem& problem, const Problem& over, const PlanOptions& options,
+              const Deadline& deadline, Clock::time_point t0) {
+  Plan out = plan_every_free_cell(over, options, deadline, t0);
+  const auto t1 = Clock::now();
+  fit_to_cover(problem, out.partition, out.paths);
+  out.timings.path_ms += ms_since(t1);
+  compute_metrics(problem, out);
+  return out;
+}
+
+bool shorter(const Plan& a, const Plan& b) {
+  if (a.metrics.llp != b.metrics.llp) return a.metrics.llp < b.metrics.llp;
+  return a.metrics.tpt < b.metrics.tpt;
+}
+
+/// Cells that need no cover are passable. Two plans are made and the
+/// shorter kept (then the one with fewer turns): one over the cells to
+/// cover and the ways that join them to the starts (cells_not_needed
+/// blocked), whose partition balances the cells to cover, and one over
+/// every free cell, whose sub-areas are rounder; each is cut down to the
+/// cells to cover. Neither wins everywhere; see docs/decisions/0009. The
+/// first may take half the time left; when it misses that, the second
+/// alone is kept, and when the second misses the deadline, the first.
+Plan plan_to_cover(const Problem& problem, const PlanOptions& options, const Deadline& deadline,
+                   Clock::time_point t0) {
+  std::optional<Plan> joined;
+  const Deadline half =
+      deadline.at() == Deadline::Clock::time_point::max()
+          ? deadline
+          : deadline.sooner(Deadline::Clock::now() + (deadline.at() - Deadline::Clock::now()) / 2);
+  try {
+    const Problem needed(problem.grid().with_blocked(cells_not_needed(problem)), problem.robots());
+    joined = cut_down(problem, needed, options, half, t0);
+  } catch (const DeadlineExceeded&) {
+    if (deadline.passed()) throw;
+  }
+  try {
+    Plan every = cut_down(problem, Problem(problem.grid(), problem.robots()), options, deadline, t0);
+    if (!joined || shorter(every, *joined)) return every;
+  } catch (const DeadlineExceeded&) {
+    if (!joined) throw;
+  }
+  return std::move(*joined);
 }
 
 }  // namespace
@@ -91,39 +177,9 @@ Plan plan(const Problem& requested, const PlanOptions& options, const Deadline& 
   const std::optional<Problem> reduced = without_unreachable(requested, unreachable, options.unreachable);
   const Problem& problem = reduced ? *reduced : requested;
 
-  Plan out;
-  out.options = options;
-  // A refinement that will search its compact split alone (large maps)
-  // gets that split as its first plan, instead of a partition it would
-  // only keep as a fallback. The split is anytime: it may spend a third of
-  // the time left, so that its paths and a search still fit before the
-  // deadline.
-  const bool compact_first = options.refine && !refine_searches_partition(problem, options);
-  out.partition = compact_first ? partition_balanced_voronoi(problem, a_third_of(work_until))
-                                : make_partition(problem, options, work_until);
-  out.timings.partition_ms = ms_since(t0);
-
-  // The compact split's paths are the refinement's to plan (its planners
-  // cut each sub-area out of the map); a path stage over the whole map for
-  // each robot would only be planned again.
-  const auto t1 = Clock::now();
-  if (!compact_first) out.paths = plan_paths(problem, out.partition, options, work_until);
-  out.timings.path_ms = ms_since(t1);
-
-  RefineStats refined;
-  if (options.refine) {
-    const auto t2 = Clock::now();
-    out = refine(problem, out, options, work_until, &refined,
-                 compact_first ? GivenPartition::kCompact : GivenPartition::kPartitioner);
-    out.timings.refine_ms = ms_since(t2);
-  }
-
+  Plan out = problem.covers_every_free_cell() ? plan_every_free_cell(problem, options, work_until, t0)
+                                              : plan_to_cover(problem, options, work_until, t0);
   compute_metrics(problem, out);
-  out.metrics.compact_first = compact_first;
-  if (options.refine) {
-    out.metrics.refine_stopped_by = refined.stopped_by;
-    out.metrics.refine_iterations_run = refined.iterations;
-  }
   out.metrics.unreachable_cells = static_cast<int>(unreachable.size());
   const std::vector<Violation> violations = validate(problem, out);
   if (!violations.empty()) {

@@ -11,6 +11,8 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include <nlohmann/json.hpp>
+
 #include "api/error.hpp"
 #include "api/export/export.hpp"
 #include "api/request.hpp"
@@ -55,6 +57,11 @@ class PlanService {
   /// the last 24 hours answers with its plan instead of planning again (422
   /// when the body differs, 409 while that plan is still being made).
   ServiceAnswer plan_with_key(const std::string& key, api::PlanRequest request, std::string body, bool async);
+  /// Repairs the done plan `id` with the repair body `body`: a new stored
+  /// plan (answered now, or queued when `async`) whose result has
+  /// repair_of. 404 for an unknown id, 409 unless the plan is done, 422 for
+  /// a bad repair; nothing stored changes on a refusal.
+  ServiceAnswer repair(const std::string& id, std::string_view body, bool async);
   ServiceAnswer find(const std::string& id);
   /// A page of plans, newest first; next_cursor when more follow.
   ServiceAnswer list(const PlanFilter& filter);
@@ -74,7 +81,13 @@ class PlanService {
   struct JobOutcome;
   enum class CancelReason : int { kNone, kDeleted, kShutdown, kDeadline };
 
+  /// The stored plan `id` when it is done; else nothing, and `refusal`
+  /// is the 404 or the 409 that says it cannot be `use`d ("exported").
+  std::optional<StoredPlan> done_plan(const std::string& id, std::string_view use, ServiceAnswer& refusal);
   ServiceAnswer submit(std::shared_ptr<Job> job);
+  ServiceAnswer answer_now(const std::shared_ptr<Job>& job);
+  ServiceAnswer answer_later(const std::shared_ptr<Job>& job);
+  void add_repair_figures(const Job& job, nlohmann::json& result, nlohmann::json& summary);
   void run(const std::shared_ptr<Job>& job);
   JobOutcome execute(Job& job);
   JobOutcome failed(const Job& job, api::PlanFailure failure);

@@ -24,6 +24,7 @@ struct StoredPlan {
   std::string result;             ///< response document, when done
   std::string error;              ///< problem document, when failed
   std::string summary;            ///< the result without paths, for listings
+  std::string repair_of;          ///< the id of the plan this one repairs; empty for a plan of its own
 };
 
 /// Where a page of plans ends: the newest-first order is by submission
@@ -65,6 +66,8 @@ class PlanStore {
   std::optional<StoredPlan> find(const std::string& id);
   PlanPage page(const PlanFilter& filter);
   bool remove(const std::string& id);
+  /// Ids of the plans that repair plan `id`, oldest first.
+  std::vector<std::string> repairs_of(const std::string& id);
   /// Rows a dead process left running are queued again.
   void requeue_running();
   /// Queued or running rows, oldest first: work to redo after a restart.
@@ -82,6 +85,7 @@ class PlanStore {
 
  private:
   void exec(const char* sql);
+  void add_repair_column();
   sqlite3* db_ = nullptr;
   std::mutex mutex_;
 };
