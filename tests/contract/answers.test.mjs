@@ -36,7 +36,10 @@ after(async () => {
 
 // The document's path template for a concrete path.
 function route_of(pathname) {
-  if (pathname.startsWith('/v1/plans/')) return pathname.endsWith('/export') ? '/v1/plans/{id}/export' : '/v1/plans/{id}';
+  if (pathname.startsWith('/v1/plans/')) {
+    if (pathname.endsWith('/export')) return '/v1/plans/{id}/export';
+    return pathname.endsWith('/repair') ? '/v1/plans/{id}/repair' : '/v1/plans/{id}';
+  }
   if (document.paths[pathname]) return pathname;
   return '/';
 }
@@ -153,6 +156,22 @@ test('refused requests are problem documents as declared', async () => {
   }
 });
 
+test('a repair of a done plan is a new plan; refused repairs are problems', async () => {
+  const { json } = await exchange('POST', '/v1/plans', { body: small() });
+  const robots = json.robots.map((robot) => ({ id: robot.id, progress: Math.ceil(robot.path.length / 2) }));
+  const repaired = await exchange('POST', `/v1/plans/${json.id}/repair`, { body: { robots } });
+  assert.equal(repaired.response.status, 200);
+  assert.equal(repaired.json.repair_of, json.id);
+  const later = await exchange('POST', `/v1/plans/${repaired.json.id}/repair`, {
+    body: { robots: robots.map((r) => ({ id: r.id, progress: 1 })) },
+    headers: { Prefer: 'respond-async' },
+  });
+  assert.equal(later.response.status, 202);
+  assert.equal((await exchange('POST', '/v1/plans/0123/repair', { body: { robots } })).response.status, 404);
+  assert.equal((await exchange('POST', `/v1/plans/${json.id}/repair`, { body: { robots: [] } })).response.status, 422);
+  await exchange('GET', `/v1/plans/${json.id}`);
+});
+
 test('retries, pages and conditional requests are answered as declared', async () => {
   const headers = { 'Idempotency-Key': 'contract-1' };
   const first = await exchange('POST', '/v1/plans', { body: small(), headers });
@@ -181,7 +200,10 @@ test('every route answers OPTIONS, a wrong method and a bad query as declared', 
     const wrong = ['PUT', 'PATCH', 'POST', 'DELETE'].find((m) => !served.includes(m));
     const refused = await exchange(wrong, target, ['PUT', 'PATCH', 'POST'].includes(wrong) ? { body: {} } : {});
     assert.equal(refused.response.status, 405, `${wrong} ${target}`);
-    if (route !== '/') assert.equal((await exchange('GET', `${target}?unknown=1`)).response.status, 400, target);
+    if (route === '/') continue;
+    // A bad query is refused with a method the route serves.
+    const asked = served.includes('GET') ? ['GET', {}] : ['POST', { body: {} }];
+    assert.equal((await exchange(asked[0], `${target}?unknown=1`, asked[1])).response.status, 400, target);
   }
 });
 
