@@ -46,10 +46,17 @@ Partition make_partition(const Problem& problem, const PlanOptions& options, con
 
 std::vector<CoveragePath> plan_paths(const Problem& problem, const Partition& partition,
                                      const PlanOptions& options, const Deadline& deadline) {
+  // Every sub-area's cells in index order (what Partition::cells_of gives),
+  // sorted out in one pass over the map rather than one pass per robot.
+  std::vector<SubArea> areas(problem.robots().size());
+  for (int r = 0; r < problem.robot_count(); ++r) areas[static_cast<std::size_t>(r)].start = problem.start_index(r);
+  for (int i = 0; i < static_cast<int>(partition.owner.size()); ++i) {
+    const int r = partition.owner_of(i);
+    if (r >= 0 && r < problem.robot_count()) areas[static_cast<std::size_t>(r)].cells.push_back(i);
+  }
   std::vector<CoveragePath> paths;
-  paths.reserve(problem.robots().size());
-  for (int r = 0; r < problem.robot_count(); ++r) {
-    const SubArea area{partition.cells_of(r), problem.start_index(r)};
+  paths.reserve(areas.size());
+  for (const SubArea& area : areas) {
     paths.push_back(plan_istc(problem.grid(), area, {options.supplemental_paths}, deadline));
   }
   return paths;

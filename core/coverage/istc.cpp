@@ -401,12 +401,55 @@ class Istc {
   std::vector<int> parent_;
 };
 
+/// A sub-area copied into a grid of its own: its bounding box, widened to
+/// start on an even row and column so that the 2x2 mega-cells fall where
+/// they fall on the whole map, with every cell outside the area blocked.
+/// ISTC then keeps its per-cell state for the box, not the map, per robot.
+/// Within a rectangle, index order is the map's row-major order, and every
+/// cell ISTC looks at is an area cell, so each of its tie-breaks (and so
+/// the path) is the one it makes on the whole map.
+struct CutOut {
+  Grid grid;
+  Cell origin;  ///< the map cell at the cut-out's [0, 0]
+  SubArea area;
+
+  Cell to_map(Cell local) const { return {local.row + origin.row, local.col + origin.col}; }
+};
+
+CutOut cut_out(const Grid& grid, const SubArea& area) {
+  Cell low = grid.cell(area.start);
+  Cell high = low;
+  for (int i : area.cells) {
+    const Cell c = grid.cell(i);
+    low = {std::min(low.row, c.row), std::min(low.col, c.col)};
+    high = {std::max(high.row, c.row), std::max(high.col, c.col)};
+  }
+  const Cell origin{low.row - low.row % 2, low.col - low.col % 2};
+  const int rows = high.row - origin.row + 1;
+  const int cols = high.col - origin.col + 1;
+  auto local = [&](int i) {
+    const Cell c = grid.cell(i);
+    return (c.row - origin.row) * cols + (c.col - origin.col);
+  };
+  std::vector<bool> blocked(static_cast<std::size_t>(rows) * static_cast<std::size_t>(cols), true);
+  SubArea inside{{}, local(area.start)};
+  inside.cells.reserve(area.cells.size());
+  for (int i : area.cells) {
+    inside.cells.push_back(local(i));
+    blocked[static_cast<std::size_t>(inside.cells.back())] = false;
+  }
+  return CutOut{Grid(rows, cols, std::move(blocked)), origin, std::move(inside)};
+}
+
 }  // namespace
 
 CoveragePath plan_istc(const Grid& grid, const SubArea& area, const IstcParams& params,
                        const Deadline& deadline) {
   if (area.cells.empty()) throw std::invalid_argument("ISTC needs a non-empty sub-area");
-  return Istc(grid, area, params, deadline).run();
+  const CutOut cut = cut_out(grid, area);
+  CoveragePath path = Istc(cut.grid, cut.area, params, deadline).run();
+  for (Cell& c : path.cells) c = cut.to_map(c);
+  return path;
 }
 
 }  // namespace gridsweep
