@@ -359,13 +359,12 @@ class Istc {
   template <typename InGroup, typename Goal>
   std::vector<int> shortest_walk(int source, int from, InGroup in_group, Goal goal) {
     const int seen = fresh_search();
-    std::deque<int> queue{source};
+    queue_.assign(1, source);
     dist_[static_cast<std::size_t>(source)] = seen;
     parent_[static_cast<std::size_t>(source)] = -1;
     std::array<int, 4> next{};
-    while (!queue.empty()) {
-      const int i = queue.front();
-      queue.pop_front();
+    for (std::size_t head = 0; head < queue_.size(); ++head) {
+      const int i = queue_[head];
       if (i != source && goal(i)) {
         std::vector<int> walk;
         for (int v = i; v != source; v = parent_[static_cast<std::size_t>(v)]) walk.push_back(v);
@@ -378,7 +377,7 @@ class Istc {
         if ((in_group(j) || j == from) && dist_[static_cast<std::size_t>(j)] != seen) {
           dist_[static_cast<std::size_t>(j)] = seen;
           parent_[static_cast<std::size_t>(j)] = i;
-          queue.push_back(j);
+          queue_.push_back(j);
         }
       }
     }
@@ -399,6 +398,7 @@ class Istc {
   std::vector<int> dist_;  ///< search stamps of shortest_walk
   int search_epoch_ = 0;
   std::vector<int> parent_;
+  std::vector<int> queue_;  ///< shortest_walk's queue, kept so that each search reuses its memory
 };
 
 /// A sub-area copied into a grid of its own: its bounding box, widened to
