@@ -1,8 +1,10 @@
 #include "core/partition/exploration.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
 
 namespace gridsweep::detail {
 
@@ -33,13 +35,17 @@ double straightness(Cell candidate, Cell current, Cell previous, bool has_previo
 std::size_t best_reward(const RewardInput& in, const std::vector<int>& candidates) {
   const Grid& grid = *in.grid;
   const EuclideanDistances& euclid = *in.distances;
-  std::vector<double> distance(candidates.size(), 0.0);
-  double largest = 0.0;
-  for (std::size_t m = 0; m < candidates.size(); ++m) {
-    const Cell c = grid.cell(candidates[m]);
-    for (int other : *in.others) distance[m] += euclid(c, grid.cell(other));
-    largest = std::max(largest, distance[m]);
+  if (candidates.size() > kMaxCandidates) throw std::invalid_argument("best_reward takes at most 4 candidates");
+  // One pass over the other robots for all candidates: each candidate's
+  // sum still adds the robots in their order, so it is the same double.
+  std::array<Cell, kMaxCandidates> cell{};
+  std::array<double, kMaxCandidates> distance{};
+  for (std::size_t m = 0; m < candidates.size(); ++m) cell[m] = grid.cell(candidates[m]);
+  for (const Cell other : *in.others) {
+    for (std::size_t m = 0; m < candidates.size(); ++m) distance[m] += euclid(cell[m], other);
   }
+  double largest = 0.0;
+  for (std::size_t m = 0; m < candidates.size(); ++m) largest = std::max(largest, distance[m]);
   const Cell current = grid.cell(in.current);
   const Cell previous = in.previous >= 0 ? grid.cell(in.previous) : current;
   std::size_t best = 0;
@@ -48,7 +54,7 @@ std::size_t best_reward(const RewardInput& in, const std::vector<int>& candidate
     // Normalising by the largest sum keeps RFD in [0, 1] like RFA, so k1 and
     // k2 weigh comparable quantities (DESIGN.md decision 2).
     const double rfd = largest > 0.0 ? distance[m] / largest : 0.0;
-    const double rfa = straightness(grid.cell(candidates[m]), current, previous, in.previous >= 0);
+    const double rfa = straightness(cell[m], current, previous, in.previous >= 0);
     const double value = in.k1 * rfd + in.k2 * rfa;
     if (value > best_value + 1e-12) {
       best_value = value;

@@ -34,10 +34,12 @@ struct RewardInput {
   const EuclideanDistances* distances = nullptr;  ///< for grid
   int current = 0;                                ///< the robot's exploration cell
   int previous = -1;                              ///< the cell before it, -1 on the first step
-  const std::vector<int>* others = nullptr;       ///< other robots' exploration cells
+  const std::vector<Cell>* others = nullptr;      ///< other robots' exploration cells
   double k1 = 0.5;
   double k2 = 0.5;
 };
+/// Candidates are a cell's free neighbours, so there are at most four.
+inline constexpr std::size_t kMaxCandidates = 4;
 std::size_t best_reward(const RewardInput& in, const std::vector<int>& candidates);
 
 /// RFA: angle(candidate, current, previous) / pi; 1 when there is no previous.

@@ -322,9 +322,9 @@ class Redistribution {
       }
     }
     if (!candidates.empty()) {
-      std::vector<int> others;
+      std::vector<Cell> others;
       for (int r = 0; r < robots(); ++r) {
-        if (r != receiver) others.push_back(explore_[static_cast<std::size_t>(r)]);
+        if (r != receiver) others.push_back(grid_.cell(explore_[static_cast<std::size_t>(r)]));
       }
       const detail::RewardInput in{
           &grid_, &distances_, current, previous_[static_cast<std::size_t>(receiver)], &others, 0.5, 0.5};

@@ -14,6 +14,7 @@ namespace {
 
 struct Explorer {
   int current = 0;
+  Cell at;  ///< current as a cell, for the reward's distances
   int previous = -1;
   bool blocked = false;
   /// Sub-area cells in claim order that may still border a free cell; a
@@ -138,6 +139,7 @@ class Rpep {
     robots_.resize(static_cast<std::size_t>(problem.robot_count()));
     for (int r = 0; r < problem.robot_count(); ++r) {
       robots_[static_cast<std::size_t>(r)].current = problem.start_index(r);
+      robots_[static_cast<std::size_t>(r)].at = grid_.cell(problem.start_index(r));
       claim(r, problem.start_index(r));
     }
   }
@@ -174,6 +176,7 @@ class Rpep {
     claim(r, to);
     e.previous = from;
     e.current = to;
+    e.at = grid_.cell(to);
   }
 
   void step(int r) {
@@ -185,7 +188,8 @@ class Rpep {
   /// Free state: a free neighbour of the exploration cell, chosen by RF.
   bool free_step(int r) {
     const Explorer& e = robots_[static_cast<std::size_t>(r)];
-    std::vector<int> candidates;
+    std::vector<int>& candidates = free_candidates_;
+    candidates.clear();
     std::array<int, 4> next{};
     const int n = grid_.free_neighbours(e.current, next);
     for (int k = 0; k < n; ++k) {
@@ -200,7 +204,7 @@ class Rpep {
     }
     others_.clear();
     for (std::size_t j = 0; j < robots_.size(); ++j) {
-      if (static_cast<int>(j) != r) others_.push_back(robots_[j].current);
+      if (static_cast<int>(j) != r) others_.push_back(robots_[j].at);
     }
     const detail::RewardInput in{&grid_,   &distances_, e.current, e.previous,
                                  &others_, params_.k1,  params_.k2};
@@ -368,7 +372,8 @@ class Rpep {
   std::vector<int> owner_;
   std::vector<char> unclaimed_;  ///< free and not yet claimed, per cell
   std::vector<Explorer> robots_;
-  std::vector<int> others_;
+  std::vector<Cell> others_;
+  std::vector<int> free_candidates_;  ///< free_step's, kept so that a step allocates nothing
   int remaining_ = 0;
   double sum_row_ = 0.0;
   double sum_col_ = 0.0;
