@@ -13,10 +13,21 @@ EuclideanDistances::EuclideanDistances(const Grid& grid)
       table_(static_cast<std::size_t>(grid.rows()) * static_cast<std::size_t>(grid.cols())) {
   // hypot ignores signs, so |drow|, |dcol| give the very value the reward
   // computed from the signed offsets before.
+  bool sqrt_agrees = true;
   for (int drow = 0; drow < grid.rows(); ++drow) {
-    for (int dcol = 0; dcol < grid.cols(); ++dcol)
-      table_[static_cast<std::size_t>(drow) * cols_ + static_cast<std::size_t>(dcol)] =
-          std::hypot(drow, dcol);
+    for (int dcol = 0; dcol < grid.cols(); ++dcol) {
+      const double d = std::hypot(drow, dcol);
+      table_[static_cast<std::size_t>(drow) * cols_ + static_cast<std::size_t>(dcol)] = d;
+      sqrt_agrees = sqrt_agrees && root_of_squares(drow, dcol) == d;
+    }
+  }
+  // Where this machine's hypot agrees with the square root at every offset
+  // of the grid (a correctly rounded hypot does), the root is the table's
+  // value at no memory traffic; look-ups in a large map's table miss the
+  // cache on almost every other robot.
+  if (sqrt_agrees) {
+    table_.clear();
+    table_.shrink_to_fit();
   }
 }
 

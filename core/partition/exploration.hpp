@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cmath>
 #include <cstdlib>
 #include <vector>
 
@@ -7,22 +8,31 @@
 
 namespace gridsweep::detail {
 
-/// std::hypot(drow, dcol) for every offset between two cells of a grid,
-/// computed once: the reward sums the distance to every other robot at
-/// every exploration step, where hypot would be a sizeable share of a
-/// large plan's time, and a look-up of the same value leaves the
-/// partitions as hypot makes them. Costs one double per cell of the grid.
+/// std::hypot(drow, dcol) for every offset between two cells of a grid:
+/// the reward sums the distance to every other robot at every exploration
+/// step, where hypot would be a sizeable share of a large plan's time.
+/// Either a table made once (one double per cell of the grid) or, when the
+/// square root of the squares gives hypot's very value at every offset of
+/// the grid (checked while the table is made), that root, which costs no
+/// memory traffic. Both leave the partitions as hypot makes them.
 class EuclideanDistances {
  public:
   explicit EuclideanDistances(const Grid& grid);
   double operator()(Cell a, Cell b) const {
-    return table_[static_cast<std::size_t>(std::abs(a.row - b.row)) * cols_ +
-                  static_cast<std::size_t>(std::abs(a.col - b.col))];
+    const int drow = std::abs(a.row - b.row);
+    const int dcol = std::abs(a.col - b.col);
+    if (table_.empty()) return root_of_squares(drow, dcol);
+    return table_[static_cast<std::size_t>(drow) * cols_ + static_cast<std::size_t>(dcol)];
   }
 
  private:
+  /// Exact squares (offsets are below 2^26), so one rounding: the root.
+  static double root_of_squares(int drow, int dcol) {
+    return std::sqrt(static_cast<double>(drow) * drow + static_cast<double>(dcol) * dcol);
+  }
+
   std::size_t cols_;
-  std::vector<double> table_;
+  std::vector<double> table_;  ///< empty when root_of_squares gives every entry
 };
 
 /// The free-state reward of DESIGN.md decision 2 for one robot: RF = k1 *
