@@ -43,36 +43,91 @@ double straightness(Cell candidate, Cell current, Cell previous, bool has_previo
   return std::acos(cosine) / std::numbers::pi;
 }
 
-std::size_t best_reward(const RewardInput& in, const std::vector<int>& candidates) {
+namespace {
+
+/// How far apart two values must be for their order to be sure when one is
+/// only known to within a bound: far above the rounding of a sum of a few
+/// thousand distances and the comparison's own 1e-12.
+constexpr double kSureGap = 1e-6;
+
+/// The candidate the reward picks when RFA alone decides it: when every
+/// RFD lies within `rfd_spread` of every other, a unique best RFA whose
+/// lead over the rest exceeds all that k1 * RFD could take back wins
+/// whatever the RFDs are, since it beats each other value by more than
+/// the comparison's 1e-12. -1 when RFA does not decide.
+int decided_by_straightness(const RewardInput& in, const std::array<double, kMaxCandidates>& rfa,
+                            std::size_t count, double rfd_spread) {
+  if (in.k1 < 0.0 || in.k2 < 0.0) return -1;
+  std::size_t best = 0;
+  for (std::size_t m = 1; m < count; ++m) {
+    if (rfa[m] > rfa[best]) best = m;
+  }
+  for (std::size_t m = 0; m < count; ++m) {
+    if (m != best && in.k2 * (rfa[best] - rfa[m]) <= in.k1 * rfd_spread + kSureGap) return -1;
+  }
+  return static_cast<int>(best);
+}
+
+}  // namespace
+
+RewardChoice choose_by_reward(const RewardInput& in, const std::vector<int>& candidates) {
   const Grid& grid = *in.grid;
   const EuclideanDistances& euclid = *in.distances;
-  if (candidates.size() > kMaxCandidates) throw std::invalid_argument("best_reward takes at most 4 candidates");
-  // One pass over the other robots for all candidates: each candidate's
-  // sum still adds the robots in their order, so it is the same double.
+  const std::size_t count = candidates.size();
+  if (count > kMaxCandidates) throw std::invalid_argument("best_reward takes at most 4 candidates");
   std::array<Cell, kMaxCandidates> cell{};
-  std::array<double, kMaxCandidates> distance{};
-  for (std::size_t m = 0; m < candidates.size(); ++m) cell[m] = grid.cell(candidates[m]);
-  for (const Cell other : *in.others) {
-    for (std::size_t m = 0; m < candidates.size(); ++m) distance[m] += euclid(cell[m], other);
-  }
-  double largest = 0.0;
-  for (std::size_t m = 0; m < candidates.size(); ++m) largest = std::max(largest, distance[m]);
+  for (std::size_t m = 0; m < count; ++m) cell[m] = grid.cell(candidates[m]);
   const Cell current = grid.cell(in.current);
   const Cell previous = in.previous >= 0 ? grid.cell(in.previous) : current;
-  std::size_t best = 0;
+  std::array<double, kMaxCandidates> rfa{};
+  for (std::size_t m = 0; m < count; ++m) rfa[m] = straightness(cell[m], current, previous, in.previous >= 0);
+
+  const auto others = static_cast<double>(in.robots->size()) - (in.self >= 0 ? 1.0 : 0.0);
+  if (in.sum_at_least > 0.0 && others > 0.0) {
+    // Two candidates' sums differ by at most `others` times their distance
+    // (the triangle inequality, robot by robot), and the largest sum is at
+    // least sum_at_least, so RFDs (sum / largest sum) lie within this of
+    // each other.
+    double apart = 0.0;
+    for (std::size_t a = 0; a < count; ++a) {
+      for (std::size_t b = a + 1; b < count; ++b) apart = std::max(apart, euclid(cell[a], cell[b]));
+    }
+    const int decided = decided_by_straightness(in, rfa, count, others * apart / in.sum_at_least);
+    if (decided >= 0) return RewardChoice{static_cast<std::size_t>(decided), 0.0, 0};
+  }
+
+  // One pass over the other robots for all candidates: each candidate's
+  // sum still adds the robots in their order, so it is the same double.
+  std::array<double, kMaxCandidates> distance{};
+  const std::vector<Cell>& robots = *in.robots;
+  for (std::size_t j = 0; j < robots.size(); ++j) {
+    if (static_cast<int>(j) == in.self) continue;
+    for (std::size_t m = 0; m < count; ++m) distance[m] += euclid(cell[m], robots[j]);
+  }
+  RewardChoice choice;
+  for (std::size_t m = 0; m < count; ++m) {
+    if (distance[m] > choice.largest_sum) {
+      choice.largest_sum = distance[m];
+      choice.largest_at = m;
+    }
+  }
+  const double largest = choice.largest_sum;
   double best_value = -1.0;
-  for (std::size_t m = 0; m < candidates.size(); ++m) {
+  for (std::size_t m = 0; m < count; ++m) {
     // Normalising by the largest sum keeps RFD in [0, 1] like RFA, so k1 and
     // k2 weigh comparable quantities (DESIGN.md decision 2).
     const double rfd = largest > 0.0 ? distance[m] / largest : 0.0;
-    const double rfa = straightness(cell[m], current, previous, in.previous >= 0);
-    const double value = in.k1 * rfd + in.k2 * rfa;
+    const double value = in.k1 * rfd + in.k2 * rfa[m];
     if (value > best_value + 1e-12) {
       best_value = value;
-      best = m;
+      choice.index = m;
     }
   }
-  return best;
+  return choice;
+}
+
+std::size_t best_reward(const RewardInput& in, const std::vector<int>& candidates) {
+  return choose_by_reward(in, candidates).index;
 }
 
 }  // namespace gridsweep::detail

@@ -36,20 +36,36 @@ class EuclideanDistances {
 };
 
 /// The free-state reward of DESIGN.md decision 2 for one robot: RF = k1 *
-/// RFD + k2 * RFA over its candidate cells. Returns the index into
-/// candidates of the best one; ties go to the earlier candidate, so callers
-/// control the tie order by the order they list candidates in.
+/// RFD + k2 * RFA over its candidate cells. Ties go to the earlier
+/// candidate, so callers control the tie order by the order they list
+/// candidates in.
 struct RewardInput {
   const Grid* grid = nullptr;
   const EuclideanDistances* distances = nullptr;  ///< for grid
   int current = 0;                                ///< the robot's exploration cell
   int previous = -1;                              ///< the cell before it, -1 on the first step
-  const std::vector<Cell>* others = nullptr;      ///< other robots' exploration cells
+  const std::vector<Cell>* robots = nullptr;      ///< every robot's exploration cell, in robot order
+  int self = -1;                                  ///< the robot choosing: robots[self] is not summed
   double k1 = 0.5;
   double k2 = 0.5;
+  /// A lower bound on every candidate's sum of distances to the other
+  /// robots, 0 when none is known. With one, a candidate whose RFA alone
+  /// outweighs all that the RFDs could change is chosen without the sums.
+  double sum_at_least = 0.0;
 };
+
+/// What the reward chose, and the largest sum of distances when it summed
+/// them (0 when it did not): a caller can bound later sums from it.
+struct RewardChoice {
+  std::size_t index = 0;  ///< into candidates
+  double largest_sum = 0.0;
+  std::size_t largest_at = 0;  ///< the candidate with that sum
+};
+
 /// Candidates are a cell's free neighbours, so there are at most four.
 inline constexpr std::size_t kMaxCandidates = 4;
+RewardChoice choose_by_reward(const RewardInput& in, const std::vector<int>& candidates);
+/// choose_by_reward's index.
 std::size_t best_reward(const RewardInput& in, const std::vector<int>& candidates);
 
 /// RFA: angle(candidate, current, previous) / pi; 1 when there is no previous.

@@ -322,12 +322,11 @@ class Redistribution {
       }
     }
     if (!candidates.empty()) {
-      std::vector<Cell> others;
-      for (int r = 0; r < robots(); ++r) {
-        if (r != receiver) others.push_back(grid_.cell(explore_[static_cast<std::size_t>(r)]));
-      }
+      std::vector<Cell> explorers;
+      for (int r = 0; r < robots(); ++r) explorers.push_back(grid_.cell(explore_[static_cast<std::size_t>(r)]));
       const detail::RewardInput in{
-          &grid_, &distances_, current, previous_[static_cast<std::size_t>(receiver)], &others, 0.5, 0.5};
+          &grid_, &distances_, current, previous_[static_cast<std::size_t>(receiver)], &explorers, receiver, 0.5,
+          0.5};
       transfer(receiver, current, candidates[detail::best_reward(in, candidates)]);
       return true;
     }

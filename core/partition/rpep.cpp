@@ -14,13 +14,18 @@ namespace {
 
 struct Explorer {
   int current = 0;
-  Cell at;  ///< current as a cell, for the reward's distances
   int previous = -1;
   bool blocked = false;
   /// Sub-area cells in claim order that may still border a free cell; a
   /// cell that borders none never will again (claims are final), so it is
   /// dropped for good.
   std::vector<int> frontier;
+  /// The last sum of distances to the other robots the reward made: at
+  /// cell `summed_at`, when the robots had moved `moved_then` in all. It
+  /// bounds later sums, which lets most steps skip them.
+  double sum = 0.0;
+  Cell summed_at;
+  double moved_then = 0.0;
 };
 
 /// Path lengths over free cells (claimed or not) from one source cell, by a
@@ -139,7 +144,7 @@ class Rpep {
     robots_.resize(static_cast<std::size_t>(problem.robot_count()));
     for (int r = 0; r < problem.robot_count(); ++r) {
       robots_[static_cast<std::size_t>(r)].current = problem.start_index(r);
-      robots_[static_cast<std::size_t>(r)].at = grid_.cell(problem.start_index(r));
+      at_.push_back(grid_.cell(problem.start_index(r)));
       claim(r, problem.start_index(r));
     }
   }
@@ -176,7 +181,10 @@ class Rpep {
     claim(r, to);
     e.previous = from;
     e.current = to;
-    e.at = grid_.cell(to);
+    Cell& at = at_[static_cast<std::size_t>(r)];
+    const Cell next = grid_.cell(to);
+    moved_ += std::hypot(next.row - at.row, next.col - at.col);
+    at = next;
   }
 
   void step(int r) {
@@ -202,14 +210,33 @@ class Rpep {
       move_to(r, e.current, candidates.front());
       return true;
     }
-    others_.clear();
-    for (std::size_t j = 0; j < robots_.size(); ++j) {
-      if (static_cast<int>(j) != r) others_.push_back(robots_[j].at);
+    const detail::RewardInput in{&grid_, &distances_, e.current,  e.previous,         &at_,
+                                 r,      params_.k1,  params_.k2, sum_at_least(r)};
+    const detail::RewardChoice choice = detail::choose_by_reward(in, candidates);
+    if (choice.largest_sum > 0.0) {
+      Explorer& summed = robots_[static_cast<std::size_t>(r)];
+      summed.sum = choice.largest_sum;
+      summed.summed_at = grid_.cell(candidates[choice.largest_at]);
+      summed.moved_then = moved_;
     }
-    const detail::RewardInput in{&grid_,   &distances_, e.current, e.previous,
-                                 &others_, params_.k1,  params_.k2};
-    move_to(r, e.current, candidates[detail::best_reward(in, candidates)]);
+    move_to(r, e.current, candidates[choice.index]);
     return true;
+  }
+
+  /// A lower bound on the sum of distances from any neighbour of r's
+  /// exploration cell to the other robots, from the last sum made: by the
+  /// triangle inequality each distance has shrunk by no more than the cell
+  /// has moved (to the neighbour, at most one more) plus the other robot has,
+  /// and together the others moved no more than all robots. The small
+  /// factors keep the bound below the sum made with rounding. 0 when unknown.
+  double sum_at_least(int r) const {
+    const Explorer& e = robots_[static_cast<std::size_t>(r)];
+    if (e.sum <= 0.0) return 0.0;
+    const Cell at = at_[static_cast<std::size_t>(r)];
+    const double others = static_cast<double>(robots_.size() - 1);
+    const double away = std::hypot(at.row - e.summed_at.row, at.col - e.summed_at.col) + 1.0;
+    const double bound = e.sum * (1.0 - 1e-9) - (others * away + (moved_ - e.moved_then)) * (1.0 + 1e-9) - 1.0;
+    return std::max(0.0, bound);
   }
 
   /// Pseudo-blocking state: the free cell bordering the sub-area that is
@@ -372,7 +399,8 @@ class Rpep {
   std::vector<int> owner_;
   std::vector<char> unclaimed_;  ///< free and not yet claimed, per cell
   std::vector<Explorer> robots_;
-  std::vector<Cell> others_;
+  std::vector<Cell> at_;  ///< each robot's exploration cell, as a cell
+  double moved_ = 0.0;     ///< how far all exploration cells moved in all, in straight lines
   std::vector<int> free_candidates_;  ///< free_step's, kept so that a step allocates nothing
   int remaining_ = 0;
   double sum_row_ = 0.0;
