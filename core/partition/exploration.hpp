@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "core/grid.hpp"
+#include "core/problem.hpp"
 
 namespace gridsweep::detail {
 
@@ -67,6 +68,37 @@ inline constexpr std::size_t kMaxCandidates = 4;
 RewardChoice choose_by_reward(const RewardInput& in, const std::vector<int>& candidates);
 /// choose_by_reward's index.
 std::size_t best_reward(const RewardInput& in, const std::vector<int>& candidates);
+
+/// The robots' exploration cells, and for each robot a lower bound on the
+/// sum of distances from a neighbour of its cell to the others, kept from
+/// the last sum the reward made for it: by the triangle inequality each
+/// distance has shrunk by no more than the robot's cell has moved since
+/// (to the neighbour, at most one more) plus the other robot's has, and
+/// together the others moved no more than all robots did.
+class ExplorerCells {
+ public:
+  /// Every robot at its start.
+  explicit ExplorerCells(const Problem& problem);
+
+  const std::vector<Cell>& cells() const { return cells_; }
+  void move(int robot, Cell to);
+  /// For RewardInput::sum_at_least of robot's candidates; 0 when unknown.
+  double sum_at_least(int robot) const;
+  /// Keeps a sum the reward made for robot: RewardChoice::largest_sum, of
+  /// the candidate at `at`. A sum of 0 (none made) keeps the last one.
+  void summed(int robot, double sum, Cell at);
+
+ private:
+  struct LastSum {
+    double sum = 0.0;  ///< 0 before the first
+    Cell at;
+    double moved_then = 0.0;
+  };
+
+  std::vector<Cell> cells_;
+  std::vector<LastSum> last_;
+  double moved_ = 0.0;  ///< how far all cells moved in all, in straight lines
+};
 
 /// RFA: angle(candidate, current, previous) / pi; 1 when there is no previous.
 double straightness(Cell candidate, Cell current, Cell previous, bool has_previous);

@@ -129,6 +129,7 @@ class Redistribution {
         grid_(problem.grid()),
         neighbourhoods_(grid_),
         distances_(grid_),
+        explorers_(problem),
         owner_(partition.owner),
         deadline_(deadline) {
     const int n = problem.robot_count();
@@ -322,12 +323,18 @@ class Redistribution {
       }
     }
     if (!candidates.empty()) {
-      std::vector<Cell> explorers;
-      for (int r = 0; r < robots(); ++r) explorers.push_back(grid_.cell(explore_[static_cast<std::size_t>(r)]));
-      const detail::RewardInput in{
-          &grid_, &distances_, current, previous_[static_cast<std::size_t>(receiver)], &explorers, receiver, 0.5,
-          0.5};
-      transfer(receiver, current, candidates[detail::best_reward(in, candidates)]);
+      const detail::RewardInput in{&grid_,
+                                   &distances_,
+                                   current,
+                                   previous_[static_cast<std::size_t>(receiver)],
+                                   &explorers_.cells(),
+                                   receiver,
+                                   0.5,
+                                   0.5,
+                                   explorers_.sum_at_least(receiver)};
+      const detail::RewardChoice choice = detail::choose_by_reward(in, candidates);
+      explorers_.summed(receiver, choice.largest_sum, grid_.cell(candidates[choice.largest_at]));
+      transfer(receiver, current, candidates[choice.index]);
       return true;
     }
     return take_nearest_to_start(receiver, allows);
@@ -413,12 +420,17 @@ class Redistribution {
     --sizes_[static_cast<std::size_t>(donor)];
     ++sizes_[static_cast<std::size_t>(receiver)];
     previous_[static_cast<std::size_t>(receiver)] = from;
-    explore_[static_cast<std::size_t>(receiver)] = cell;
+    explore(receiver, cell);
     // The donor's exploration cell may just have left it.
     if (owner(explore_[static_cast<std::size_t>(donor)]) != donor) {
-      explore_[static_cast<std::size_t>(donor)] = problem_.start_index(donor);
+      explore(donor, problem_.start_index(donor));
       previous_[static_cast<std::size_t>(donor)] = -1;
     }
+  }
+
+  void explore(int r, int cell) {
+    explore_[static_cast<std::size_t>(r)] = cell;
+    explorers_.move(r, grid_.cell(cell));
   }
 
   /// Whether cell has a 4-neighbour in another sub-area.
@@ -510,6 +522,9 @@ class Redistribution {
   const Grid& grid_;
   Neighbourhoods neighbourhoods_;
   detail::EuclideanDistances distances_;
+  /// explore_ as cells, with bounds that let most free-rule choices skip the
+  /// reward's sums.
+  detail::ExplorerCells explorers_;
   std::vector<int>& owner_;
   const Deadline& deadline_;
   std::vector<int> sizes_;

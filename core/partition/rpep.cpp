@@ -20,12 +20,6 @@ struct Explorer {
   /// cell that borders none never will again (claims are final), so it is
   /// dropped for good.
   std::vector<int> frontier;
-  /// The last sum of distances to the other robots the reward made: at
-  /// cell `summed_at`, when the robots had moved `moved_then` in all. It
-  /// bounds later sums, which lets most steps skip them.
-  double sum = 0.0;
-  Cell summed_at;
-  double moved_then = 0.0;
 };
 
 /// Path lengths over free cells (claimed or not) from one source cell, by a
@@ -132,7 +126,8 @@ class Rpep {
         unclaimed_(static_cast<std::size_t>(grid_.size()), 0),
         mark_(static_cast<std::size_t>(grid_.size()), 0),
         field_(grid_),
-        distances_(grid_) {
+        distances_(grid_),
+        explorers_(problem) {
     for (int i = 0; i < grid_.size(); ++i) {
       if (!grid_.is_free(i)) continue;
       unclaimed_[static_cast<std::size_t>(i)] = 1;
@@ -144,7 +139,6 @@ class Rpep {
     robots_.resize(static_cast<std::size_t>(problem.robot_count()));
     for (int r = 0; r < problem.robot_count(); ++r) {
       robots_[static_cast<std::size_t>(r)].current = problem.start_index(r);
-      at_.push_back(grid_.cell(problem.start_index(r)));
       claim(r, problem.start_index(r));
     }
   }
@@ -181,10 +175,7 @@ class Rpep {
     claim(r, to);
     e.previous = from;
     e.current = to;
-    Cell& at = at_[static_cast<std::size_t>(r)];
-    const Cell next = grid_.cell(to);
-    moved_ += std::hypot(next.row - at.row, next.col - at.col);
-    at = next;
+    explorers_.move(r, grid_.cell(to));
   }
 
   void step(int r) {
@@ -210,33 +201,13 @@ class Rpep {
       move_to(r, e.current, candidates.front());
       return true;
     }
-    const detail::RewardInput in{&grid_, &distances_, e.current,  e.previous,         &at_,
-                                 r,      params_.k1,  params_.k2, sum_at_least(r)};
+    const detail::RewardInput in{&grid_, &distances_, e.current,  e.previous,
+                                 &explorers_.cells(), r, params_.k1, params_.k2,
+                                 explorers_.sum_at_least(r)};
     const detail::RewardChoice choice = detail::choose_by_reward(in, candidates);
-    if (choice.largest_sum > 0.0) {
-      Explorer& summed = robots_[static_cast<std::size_t>(r)];
-      summed.sum = choice.largest_sum;
-      summed.summed_at = grid_.cell(candidates[choice.largest_at]);
-      summed.moved_then = moved_;
-    }
+    explorers_.summed(r, choice.largest_sum, grid_.cell(candidates[choice.largest_at]));
     move_to(r, e.current, candidates[choice.index]);
     return true;
-  }
-
-  /// A lower bound on the sum of distances from any neighbour of r's
-  /// exploration cell to the other robots, from the last sum made: by the
-  /// triangle inequality each distance has shrunk by no more than the cell
-  /// has moved (to the neighbour, at most one more) plus the other robot has,
-  /// and together the others moved no more than all robots. The small
-  /// factors keep the bound below the sum made with rounding. 0 when unknown.
-  double sum_at_least(int r) const {
-    const Explorer& e = robots_[static_cast<std::size_t>(r)];
-    if (e.sum <= 0.0) return 0.0;
-    const Cell at = at_[static_cast<std::size_t>(r)];
-    const double others = static_cast<double>(robots_.size() - 1);
-    const double away = std::hypot(at.row - e.summed_at.row, at.col - e.summed_at.col) + 1.0;
-    const double bound = e.sum * (1.0 - 1e-9) - (others * away + (moved_ - e.moved_then)) * (1.0 + 1e-9) - 1.0;
-    return std::max(0.0, bound);
   }
 
   /// Pseudo-blocking state: the free cell bordering the sub-area that is
@@ -399,8 +370,6 @@ class Rpep {
   std::vector<int> owner_;
   std::vector<char> unclaimed_;  ///< free and not yet claimed, per cell
   std::vector<Explorer> robots_;
-  std::vector<Cell> at_;  ///< each robot's exploration cell, as a cell
-  double moved_ = 0.0;     ///< how far all exploration cells moved in all, in straight lines
   std::vector<int> free_candidates_;  ///< free_step's, kept so that a step allocates nothing
   int remaining_ = 0;
   double sum_row_ = 0.0;
@@ -411,6 +380,9 @@ class Rpep {
   static constexpr int kUnreached = DistanceField::kUnreached;
   DistanceField field_;  ///< from g_FG
   detail::EuclideanDistances distances_;
+  /// The exploration cells as cells, and bounds that let most free steps
+  /// skip the reward's sums.
+  detail::ExplorerCells explorers_;
 };
 
 }  // namespace
