@@ -98,5 +98,51 @@ TEST(Istc, PartialMegaCellsOnGeneratedMaps) {
   }
 }
 
+/// A generated map's free cells placed into a larger map at an offset,
+/// with other free cells all around that are not part of the sub-area.
+struct Placed {
+  Grid grid;
+  SubArea area;
+};
+
+Placed placed_at(const Problem& problem, Cell offset) {
+  const Grid& small = problem.grid();
+  const int rows = small.rows() + offset.row + 3;
+  const int cols = small.cols() + offset.col + 5;
+  std::vector<bool> blocked(static_cast<std::size_t>(rows * cols), false);
+  SubArea area;
+  for (int i = 0; i < small.size(); ++i) {
+    const Cell c = small.cell(i);
+    const int j = (c.row + offset.row) * cols + c.col + offset.col;
+    if (small.is_free(i)) {
+      area.cells.push_back(j);
+    } else {
+      blocked[static_cast<std::size_t>(j)] = true;
+    }
+  }
+  const Cell s = problem.robots()[0].start;
+  area.start = (s.row + offset.row) * cols + s.col + offset.col;
+  return {Grid(rows, cols, std::move(blocked)), std::move(area)};
+}
+
+// ISTC plans each sub-area in a cut-out of the map: the path must be the
+// one it plans on the whole map, wherever on it the area lies, as long as
+// the area keeps its place among the 2x2 mega-cells (even offsets).
+TEST(Istc, ThePathDependsOnTheAreaAloneNotOnTheMapAroundIt) {
+  for (std::uint64_t seed = 1; seed <= 30; ++seed) {
+    const Problem problem = testing_support::generated_problem({15, 19, 0.25, 1, seed});
+    const CoveragePath alone = cover(problem);
+    for (const Cell offset : {Cell{2, 0}, Cell{0, 4}, Cell{6, 8}}) {
+      const Placed big = placed_at(problem, offset);
+      const CoveragePath there = plan_istc(big.grid, big.area, {}, {});
+      ASSERT_EQ(there.cells.size(), alone.cells.size()) << "seed " << seed;
+      for (std::size_t k = 0; k < alone.cells.size(); ++k) {
+        const Cell expected{alone.cells[k].row + offset.row, alone.cells[k].col + offset.col};
+        ASSERT_EQ(there.cells[k], expected) << "seed " << seed << " step " << k;
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace gridsweep

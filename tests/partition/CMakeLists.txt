@@ -9,7 +9,7 @@ gtest_discover_tests(rpep_golden_test PROPERTIES LABELS unit)
 
 # RPEP and its redistribution on drawn and generated maps, and on the paper's
 # benchmark maps in shared/ beside the repository when they are there.
-add_executable(rpep_tests rpep_test.cpp)
+add_executable(rpep_tests rpep_test.cpp exploration_test.cpp)
 target_link_libraries(rpep_tests PRIVATE gridsweep_core gridsweep_test_support GTest::gtest_main gridsweep_warnings)
 target_compile_definitions(rpep_tests PRIVATE GRIDSWEEP_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
 gtest_discover_tests(rpep_tests PROPERTIES LABELS unit)
