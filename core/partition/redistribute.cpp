@@ -134,6 +134,7 @@ class Redistribution {
         deadline_(deadline) {
     const int n = problem.robot_count();
     sizes_ = partition.area_sizes(n);
+    for (int r = 0; r < n; ++r) by_size_.push_back(r);
     cells_.resize(static_cast<std::size_t>(n));
     is_start_.assign(static_cast<std::size_t>(grid_.size()), 0);
     cuts_valid_.assign(static_cast<std::size_t>(n), false);
@@ -182,14 +183,12 @@ class Redistribution {
   /// Receivers are tried smallest first; the first one that can grow, by a
   /// direct transfer or along a chain of sub-areas, does.
   bool move_one_cell() {
-    std::vector<int> order(static_cast<std::size_t>(robots()));
-    for (int r = 0; r < robots(); ++r) order[static_cast<std::size_t>(r)] = r;
-    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return size(a) < size(b); });
+    sort_by_size();
     // A receiver that could not grow is skipped for a while: retrying it
     // after every move would cost a scan of its sub-area each time. When
     // only skipped receivers are left, each gets one more try before the end.
     for (bool retry_skipped : {false, true}) {
-      for (int receiver : order) {
+      for (int receiver : by_size_) {
         if (mean_ - size(receiver) < 1.0) break;
         auto& until = skip_until_[static_cast<std::size_t>(receiver)];
         if (!retry_skipped && moves_ < until) continue;
@@ -198,6 +197,20 @@ class Redistribution {
       }
     }
     return false;
+  }
+
+  /// Orders by_size_ by size, then robot index (what a stable sort of the
+  /// robots by size gives). A move changes two sizes by one, so the order
+  /// is kept from move to move and an insertion sort mends it in about one
+  /// pass, where sorting afresh cost O(robots log robots) a move.
+  void sort_by_size() {
+    const auto before = [&](int a, int b) { return size(a) != size(b) ? size(a) < size(b) : a < b; };
+    for (std::size_t k = 1; k < by_size_.size(); ++k) {
+      const int r = by_size_[k];
+      std::size_t j = k;
+      for (; j > 0 && before(r, by_size_[j - 1]); --j) by_size_[j] = by_size_[j - 1];
+      by_size_[j] = r;
+    }
   }
 
   bool take_from_larger_neighbour(int receiver) {
@@ -528,6 +541,7 @@ class Redistribution {
   std::vector<int>& owner_;
   const Deadline& deadline_;
   std::vector<int> sizes_;
+  std::vector<int> by_size_;  ///< the robots, smallest sub-area first (sort_by_size)
   std::vector<std::vector<int>> cells_;
   std::vector<bool> cuts_valid_;
   std::vector<bool> has_given_;  ///< gave a cell away since its list was last pruned
