@@ -224,19 +224,27 @@ class Istc {
   /// leaving the path at a node next to the group and rejoining it at the
   /// node after (or ending there when the node is the path's tail).
   void add_supplemental_paths(PathList& path) {
-    std::vector<std::vector<int>> groups = missed_components(path);
-    if (groups.empty()) return;
+    // Every variant's basic path visits the same cells (the route and the
+    // whole mega-cells, whichever tree joins them), so they miss the same
+    // groups, found once.
+    if (!groups_known_) {
+      groups_ = missed_components(path);
+      walks_.assign(groups_.size(), {});
+      groups_known_ = true;
+    }
+    if (groups_.empty()) return;
     std::vector<int> node_of(static_cast<std::size_t>(grid_.size()), -1);
     for (std::size_t n = 0; n < path.cell.size(); ++n)
       node_of[static_cast<std::size_t>(path.cell[n])] = static_cast<int>(n);
-    for (const std::vector<int>& group : groups) {
+    for (std::size_t g = 0; g < groups_.size(); ++g) {
+      const std::vector<int>& group = groups_[g];
       deadline_.check();
       const std::vector<int> attach = attach_nodes(group, path, node_of);
       std::vector<int> best_detour;
       int best_node = -1;
       for (int node : attach) {
         const int after = path.next[static_cast<std::size_t>(node)];
-        std::vector<int> detour = cover_walk(group, path.cell[static_cast<std::size_t>(node)],
+        std::vector<int> detour = cover_walk(g, path.cell[static_cast<std::size_t>(node)],
                                              after < 0 ? -1 : path.cell[static_cast<std::size_t>(after)]);
         if (best_node < 0 || detour.size() < best_detour.size()) {
           best_detour = std::move(detour);
@@ -279,12 +287,40 @@ class Istc {
     return nodes;
   }
 
-  /// A walk that enters the group from `from`, visits all of it, and ends
+  /// A walk that enters group g from `from`, visits all of it, and ends
   /// next to `rejoin` (a cell of the path after `from`), or anywhere when
-  /// rejoin is -1. Moves prefer the unvisited neighbour with the fewest
-  /// unvisited neighbours (Warnsdorff's rule), then going straight, which
-  /// finds a Hamiltonian walk through most corridor and strip shapes.
-  std::vector<int> cover_walk(const std::vector<int>& group, int from, int rejoin) {
+  /// rejoin is -1: greedy_walk's, then the shortest way back.
+  std::vector<int> cover_walk(std::size_t g, int from, int rejoin) {
+    std::vector<int> walk = greedy_walk(g, from);
+    const int current = walk.back();
+    if (rejoin >= 0 && !adjacent(current, rejoin)) {
+      // Every group cell is visited by now, so the way back may use them all.
+      const int member = fresh_mark();
+      for (int c : groups_[g]) mark_[static_cast<std::size_t>(c)] = member;
+      auto in_group = [&](int c) { return mark_[static_cast<std::size_t>(c)] == member; };
+      const std::vector<int> back =
+          shortest_walk(current, from, in_group, [&](int c) { return c == from || adjacent(c, rejoin); });
+      walk.insert(walk.end(), back.begin(), back.end());
+    }
+    return walk;
+  }
+
+  /// A walk from `from` through all of group g. It depends on the group and
+  /// `from` alone, and the variants try many of the same attach cells, so
+  /// each walk is made once and kept.
+  std::vector<int> greedy_walk(std::size_t g, int from) {
+    auto& known = walks_[g];
+    for (const auto& [start, walk] : known) {
+      if (start == from) return walk;
+    }
+    known.emplace_back(from, visit_all(groups_[g], from));
+    return known.back().second;
+  }
+
+  /// Moves prefer the unvisited neighbour with the fewest unvisited
+  /// neighbours (Warnsdorff's rule), then going straight, which finds a
+  /// Hamiltonian walk through most corridor and strip shapes.
+  std::vector<int> visit_all(const std::vector<int>& group, int from) {
     // mark_ holds `member` for unvisited group cells and `member + 1` for
     // visited ones, so membership and visits cost one lookup each.
     const int member = fresh_mark();
@@ -340,11 +376,6 @@ class Istc {
       previous = hop.size() >= 2 ? hop[hop.size() - 2] : current;
       current = hop.back();
     }
-    if (rejoin >= 0 && !adjacent(current, rejoin)) {
-      const std::vector<int> back =
-          shortest_walk(current, from, in_group, [&](int c) { return c == from || adjacent(c, rejoin); });
-      for (int c : back) walk.push_back(c);
-    }
     return walk;
   }
 
@@ -399,6 +430,10 @@ class Istc {
   int search_epoch_ = 0;
   std::vector<int> parent_;
   std::vector<int> queue_;  ///< shortest_walk's queue, kept so that each search reuses its memory
+  bool groups_known_ = false;
+  std::vector<std::vector<int>> groups_;  ///< missed_components of the basic paths
+  /// Per group, the greedy walks made so far: (from, walk).
+  std::vector<std::vector<std::pair<int, std::vector<int>>>> walks_;
 };
 
 /// A sub-area copied into a grid of its own: its bounding box, widened to
