@@ -49,7 +49,8 @@ std::vector<CoveragePath> plan_paths(const Problem& problem, const Partition& pa
   // Every sub-area's cells in index order (what Partition::cells_of gives),
   // sorted out in one pass over the map rather than one pass per robot.
   std::vector<SubArea> areas(problem.robots().size());
-  for (int r = 0; r < problem.robot_count(); ++r) areas[static_cast<std::size_t>(r)].start = problem.start_index(r);
+  for (int r = 0; r < problem.robot_count(); ++r)
+    areas[static_cast<std::size_t>(r)].start = problem.start_index(r);
   for (int i = 0; i < static_cast<int>(partition.owner.size()); ++i) {
     const int r = partition.owner_of(i);
     if (r >= 0 && r < problem.robot_count()) areas[static_cast<std::size_t>(r)].cells.push_back(i);

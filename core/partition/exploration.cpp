@@ -130,8 +130,10 @@ std::size_t best_reward(const RewardInput& in, const std::vector<int>& candidate
   return choose_by_reward(in, candidates).index;
 }
 
-ExplorerCells::ExplorerCells(const Problem& problem) : last_(static_cast<std::size_t>(problem.robot_count())) {
-  for (int r = 0; r < problem.robot_count(); ++r) cells_.push_back(problem.grid().cell(problem.start_index(r)));
+ExplorerCells::ExplorerCells(const Problem& problem)
+    : last_(static_cast<std::size_t>(problem.robot_count())) {
+  for (int r = 0; r < problem.robot_count(); ++r)
+    cells_.push_back(problem.grid().cell(problem.start_index(r)));
 }
 
 void ExplorerCells::move(int robot, Cell to) {
@@ -148,7 +150,8 @@ double ExplorerCells::sum_at_least(int robot) const {
   const double away = std::hypot(at.row - last.at.row, at.col - last.at.col) + 1.0;
   // The small factors and the 1 keep the bound below the sum the reward
   // would make, whatever the rounding of this sum, of moved_ and of that sum.
-  const double bound = last.sum * (1.0 - 1e-9) - (others * away + (moved_ - last.moved_then)) * (1.0 + 1e-9) - 1.0;
+  const double bound =
+      last.sum * (1.0 - 1e-9) - (others * away + (moved_ - last.moved_then)) * (1.0 + 1e-9) - 1.0;
   return std::max(0.0, bound);
 }
 

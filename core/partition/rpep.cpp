@@ -201,9 +201,9 @@ class Rpep {
       move_to(r, e.current, candidates.front());
       return true;
     }
-    const detail::RewardInput in{&grid_, &distances_, e.current,  e.previous,
-                                 &explorers_.cells(), r, params_.k1, params_.k2,
-                                 explorers_.sum_at_least(r)};
+    const detail::RewardInput in{&grid_,     &distances_,         e.current,
+                                 e.previous, &explorers_.cells(), r,
+                                 params_.k1, params_.k2,          explorers_.sum_at_least(r)};
     const detail::RewardChoice choice = detail::choose_by_reward(in, candidates);
     explorers_.summed(r, choice.largest_sum, grid_.cell(candidates[choice.largest_at]));
     move_to(r, e.current, candidates[choice.index]);

@@ -60,8 +60,15 @@ TEST(RewardBound, ChoosesAsTheSumsDoAndStaysBelowThem) {
       const int n = grid.free_neighbours(at[static_cast<std::size_t>(r)], next);
       if (n == 0) continue;
       const std::vector<int> candidates(next.begin(), next.begin() + n);
-      RewardInput in{&grid, &euclid, at[static_cast<std::size_t>(r)], previous[static_cast<std::size_t>(r)],
-                     &explorers.cells(), r, 0.5, 0.5, 0.0};
+      RewardInput in{&grid,
+                     &euclid,
+                     at[static_cast<std::size_t>(r)],
+                     previous[static_cast<std::size_t>(r)],
+                     &explorers.cells(),
+                     r,
+                     0.5,
+                     0.5,
+                     0.0};
       const detail::RewardChoice plain = choose_by_reward(in, candidates);
       in.sum_at_least = explorers.sum_at_least(r);
       for (int c : candidates) {
