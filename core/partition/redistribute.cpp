@@ -122,6 +122,15 @@ struct DfsFrame {
   int low;           ///< the earliest order reachable from the cell's subtree by one back edge
 };
 
+/// A cell a receiver could take, by its squared distance to the receiver's
+/// start, and the receiver's cell next to it.
+struct Candidate {
+  long long d2;
+  int cell;
+  int from;
+  bool operator<(const Candidate& o) const { return d2 != o.d2 ? d2 < o.d2 : cell < o.cell; }
+};
+
 class Redistribution {
  public:
   Redistribution(const Problem& problem, Partition& partition, const Deadline& deadline)
@@ -358,13 +367,8 @@ class Redistribution {
     // Candidates are sorted by distance first and checked for connectivity
     // only then, since that check is the expensive part.
     const Cell start = grid_.cell(problem_.start_index(receiver));
-    struct Candidate {
-      long long d2;
-      int cell;
-      int from;
-      bool operator<(const Candidate& o) const { return d2 != o.d2 ? d2 < o.d2 : cell < o.cell; }
-    };
-    std::vector<Candidate> candidates;
+    std::vector<Candidate>& candidates = near_start_;
+    candidates.clear();
     std::array<int, 4> next{};
     work_ += static_cast<long long>(live_cells(receiver).size());
     for (int i : live_cells(receiver)) {
@@ -551,6 +555,7 @@ class Redistribution {
   std::vector<char> is_cut_;
   std::vector<int> order_;
   std::vector<DfsFrame> dfs_stack_;
+  std::vector<Candidate> near_start_;  ///< take_nearest_to_start's, kept so that a call allocates nothing
   std::vector<int> explore_;
   std::vector<int> previous_;
   std::vector<char> is_start_;
