@@ -16,7 +16,6 @@ using detail::EuclideanDistances;
 using detail::ExplorerCells;
 using detail::RewardInput;
 using testing_support::generated_problem;
-using testing_support::MapSpec;
 
 TEST(EuclideanDistances, GiveHypotAtEveryOffset) {
   for (const auto& [rows, cols] : {std::pair{1, 1}, std::pair{7, 300}, std::pair{129, 65}}) {
