@@ -22,7 +22,9 @@ struct IstcParams {
 /// decision 6): circumnavigates a spanning tree of the 2x2 mega-cells that
 /// lie wholly inside the sub-area, then covers what it misses with
 /// supplemental detours. The path starts at area.start, stays inside the
-/// sub-area and visits every one of its cells.
+/// sub-area and visits every one of its cells. It works in a copy of the
+/// sub-area's bounding box, so its time and memory scale with the sub-area,
+/// not the map, and the path is the same wherever the area lies on a map.
 CoveragePath plan_istc(const Grid& grid, const SubArea& area, const IstcParams& params,
                        const Deadline& deadline);
 
