@@ -24,7 +24,8 @@ struct IstcParams {
 /// supplemental detours. The path starts at area.start, stays inside the
 /// sub-area and visits every one of its cells. It works in a copy of the
 /// sub-area's bounding box, so its time and memory scale with the sub-area,
-/// not the map, and the path is the same wherever the area lies on a map.
+/// not the map, and the path is the same wherever on a map the area lies
+/// (at the same parity of row and column).
 CoveragePath plan_istc(const Grid& grid, const SubArea& area, const IstcParams& params,
                        const Deadline& deadline);
 
