@@ -224,19 +224,27 @@ class Istc {
   /// leaving the path at a node next to the group and rejoining it at the
   /// node after (or ending there when the node is the path's tail).
   void add_supplemental_paths(PathList& path) {
-    std::vector<std::vector<int>> groups = missed_components(path);
-    if (groups.empty()) return;
+    // Every variant's basic path visits the same cells (the route and the
+    // whole mega-cells, whichever tree joins them), so they miss the same
+    // groups, found once.
+    if (!groups_known_) {
+      groups_ = missed_components(path);
+      walks_.assign(groups_.size(), {});
+      groups_known_ = true;
+    }
+    if (groups_.empty()) return;
     std::vector<int> node_of(static_cast<std::size_t>(grid_.size()), -1);
     for (std::size_t n = 0; n < path.cell.size(); ++n)
       node_of[static_cast<std::size_t>(path.cell[n])] = static_cast<int>(n);
-    for (const std::vector<int>& group : groups) {
+    for (std::size_t g = 0; g < groups_.size(); ++g) {
+      const std::vector<int>& group = groups_[g];
       deadline_.check();
       const std::vector<int> attach = attach_nodes(group, path, node_of);
       std::vector<int> best_detour;
       int best_node = -1;
       for (int node : attach) {
         const int after = path.next[static_cast<std::size_t>(node)];
-        std::vector<int> detour = cover_walk(group, path.cell[static_cast<std::size_t>(node)],
+        std::vector<int> detour = cover_walk(g, path.cell[static_cast<std::size_t>(node)],
                                              after < 0 ? -1 : path.cell[static_cast<std::size_t>(after)]);
         if (best_node < 0 || detour.size() < best_detour.size()) {
           best_detour = std::move(detour);
@@ -279,12 +287,40 @@ class Istc {
     return nodes;
   }
 
-  /// A walk that enters the group from `from`, visits all of it, and ends
+  /// A walk that enters group g from `from`, visits all of it, and ends
   /// next to `rejoin` (a cell of the path after `from`), or anywhere when
-  /// rejoin is -1. Moves prefer the unvisited neighbour with the fewest
-  /// unvisited neighbours (Warnsdorff's rule), then going straight, which
-  /// finds a Hamiltonian walk through most corridor and strip shapes.
-  std::vector<int> cover_walk(const std::vector<int>& group, int from, int rejoin) {
+  /// rejoin is -1: greedy_walk's, then the shortest way back.
+  std::vector<int> cover_walk(std::size_t g, int from, int rejoin) {
+    std::vector<int> walk = greedy_walk(g, from);
+    const int current = walk.back();
+    if (rejoin >= 0 && !adjacent(current, rejoin)) {
+      // Every group cell is visited by now, so the way back may use them all.
+      const int member = fresh_mark();
+      for (int c : groups_[g]) mark_[static_cast<std::size_t>(c)] = member;
+      auto in_group = [&](int c) { return mark_[static_cast<std::size_t>(c)] == member; };
+      const std::vector<int> back =
+          shortest_walk(current, from, in_group, [&](int c) { return c == from || adjacent(c, rejoin); });
+      walk.insert(walk.end(), back.begin(), back.end());
+    }
+    return walk;
+  }
+
+  /// A walk from `from` through all of group g. It depends on the group and
+  /// `from` alone, and the variants try many of the same attach cells, so
+  /// each walk is made once and kept.
+  std::vector<int> greedy_walk(std::size_t g, int from) {
+    auto& known = walks_[g];
+    for (const auto& [start, walk] : known) {
+      if (start == from) return walk;
+    }
+    known.emplace_back(from, visit_all(groups_[g], from));
+    return known.back().second;
+  }
+
+  /// Moves prefer the unvisited neighbour with the fewest unvisited
+  /// neighbours (Warnsdorff's rule), then going straight, which finds a
+  /// Hamiltonian walk through most corridor and strip shapes.
+  std::vector<int> visit_all(const std::vector<int>& group, int from) {
     // mark_ holds `member` for unvisited group cells and `member + 1` for
     // visited ones, so membership and visits cost one lookup each.
     const int member = fresh_mark();
@@ -340,11 +376,6 @@ class Istc {
       previous = hop.size() >= 2 ? hop[hop.size() - 2] : current;
       current = hop.back();
     }
-    if (rejoin >= 0 && !adjacent(current, rejoin)) {
-      const std::vector<int> back =
-          shortest_walk(current, from, in_group, [&](int c) { return c == from || adjacent(c, rejoin); });
-      for (int c : back) walk.push_back(c);
-    }
     return walk;
   }
 
@@ -359,13 +390,12 @@ class Istc {
   template <typename InGroup, typename Goal>
   std::vector<int> shortest_walk(int source, int from, InGroup in_group, Goal goal) {
     const int seen = fresh_search();
-    std::deque<int> queue{source};
+    queue_.assign(1, source);
     dist_[static_cast<std::size_t>(source)] = seen;
     parent_[static_cast<std::size_t>(source)] = -1;
     std::array<int, 4> next{};
-    while (!queue.empty()) {
-      const int i = queue.front();
-      queue.pop_front();
+    for (std::size_t head = 0; head < queue_.size(); ++head) {
+      const int i = queue_[head];
       if (i != source && goal(i)) {
         std::vector<int> walk;
         for (int v = i; v != source; v = parent_[static_cast<std::size_t>(v)]) walk.push_back(v);
@@ -378,7 +408,7 @@ class Istc {
         if ((in_group(j) || j == from) && dist_[static_cast<std::size_t>(j)] != seen) {
           dist_[static_cast<std::size_t>(j)] = seen;
           parent_[static_cast<std::size_t>(j)] = i;
-          queue.push_back(j);
+          queue_.push_back(j);
         }
       }
     }
@@ -399,14 +429,62 @@ class Istc {
   std::vector<int> dist_;  ///< search stamps of shortest_walk
   int search_epoch_ = 0;
   std::vector<int> parent_;
+  std::vector<int> queue_;  ///< shortest_walk's queue, kept so that each search reuses its memory
+  bool groups_known_ = false;
+  std::vector<std::vector<int>> groups_;  ///< missed_components of the basic paths
+  /// Per group, the greedy walks made so far: (from, walk).
+  std::vector<std::vector<std::pair<int, std::vector<int>>>> walks_;
 };
+
+/// A sub-area copied into a grid of its own: its bounding box, widened to
+/// start on an even row and column so that the 2x2 mega-cells fall where
+/// they fall on the whole map, with every cell outside the area blocked.
+/// ISTC then keeps its per-cell state for the box, not the map, per robot.
+/// Within a rectangle, index order is the map's row-major order, and every
+/// cell ISTC looks at is an area cell, so each of its tie-breaks (and so
+/// the path) is the one it makes on the whole map.
+struct CutOut {
+  Grid grid;
+  Cell origin;  ///< the map cell at the cut-out's [0, 0]
+  SubArea area;
+
+  Cell to_map(Cell local) const { return {local.row + origin.row, local.col + origin.col}; }
+};
+
+CutOut cut_out(const Grid& grid, const SubArea& area) {
+  Cell low = grid.cell(area.start);
+  Cell high = low;
+  for (int i : area.cells) {
+    const Cell c = grid.cell(i);
+    low = {std::min(low.row, c.row), std::min(low.col, c.col)};
+    high = {std::max(high.row, c.row), std::max(high.col, c.col)};
+  }
+  const Cell origin{low.row - low.row % 2, low.col - low.col % 2};
+  const int rows = high.row - origin.row + 1;
+  const int cols = high.col - origin.col + 1;
+  auto local = [&](int i) {
+    const Cell c = grid.cell(i);
+    return (c.row - origin.row) * cols + (c.col - origin.col);
+  };
+  std::vector<bool> blocked(static_cast<std::size_t>(rows) * static_cast<std::size_t>(cols), true);
+  SubArea inside{{}, local(area.start)};
+  inside.cells.reserve(area.cells.size());
+  for (int i : area.cells) {
+    inside.cells.push_back(local(i));
+    blocked[static_cast<std::size_t>(inside.cells.back())] = false;
+  }
+  return CutOut{Grid(rows, cols, std::move(blocked)), origin, std::move(inside)};
+}
 
 }  // namespace
 
 CoveragePath plan_istc(const Grid& grid, const SubArea& area, const IstcParams& params,
                        const Deadline& deadline) {
   if (area.cells.empty()) throw std::invalid_argument("ISTC needs a non-empty sub-area");
-  return Istc(grid, area, params, deadline).run();
+  const CutOut cut = cut_out(grid, area);
+  CoveragePath path = Istc(cut.grid, cut.area, params, deadline).run();
+  for (Cell& c : path.cells) c = cut.to_map(c);
+  return path;
 }
 
 }  // namespace gridsweep

@@ -122,6 +122,15 @@ struct DfsFrame {
   int low;           ///< the earliest order reachable from the cell's subtree by one back edge
 };
 
+/// A cell a receiver could take, by its squared distance to the receiver's
+/// start, and the receiver's cell next to it.
+struct Candidate {
+  long long d2;
+  int cell;
+  int from;
+  bool operator<(const Candidate& o) const { return d2 != o.d2 ? d2 < o.d2 : cell < o.cell; }
+};
+
 class Redistribution {
  public:
   Redistribution(const Problem& problem, Partition& partition, const Deadline& deadline)
@@ -129,10 +138,12 @@ class Redistribution {
         grid_(problem.grid()),
         neighbourhoods_(grid_),
         distances_(grid_),
+        explorers_(problem),
         owner_(partition.owner),
         deadline_(deadline) {
     const int n = problem.robot_count();
     sizes_ = partition.area_sizes(n);
+    for (int r = 0; r < n; ++r) by_size_.push_back(r);
     cells_.resize(static_cast<std::size_t>(n));
     is_start_.assign(static_cast<std::size_t>(grid_.size()), 0);
     cuts_valid_.assign(static_cast<std::size_t>(n), false);
@@ -181,14 +192,12 @@ class Redistribution {
   /// Receivers are tried smallest first; the first one that can grow, by a
   /// direct transfer or along a chain of sub-areas, does.
   bool move_one_cell() {
-    std::vector<int> order(static_cast<std::size_t>(robots()));
-    for (int r = 0; r < robots(); ++r) order[static_cast<std::size_t>(r)] = r;
-    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return size(a) < size(b); });
+    sort_by_size();
     // A receiver that could not grow is skipped for a while: retrying it
     // after every move would cost a scan of its sub-area each time. When
     // only skipped receivers are left, each gets one more try before the end.
     for (bool retry_skipped : {false, true}) {
-      for (int receiver : order) {
+      for (int receiver : by_size_) {
         if (mean_ - size(receiver) < 1.0) break;
         auto& until = skip_until_[static_cast<std::size_t>(receiver)];
         if (!retry_skipped && moves_ < until) continue;
@@ -197,6 +206,20 @@ class Redistribution {
       }
     }
     return false;
+  }
+
+  /// Orders by_size_ by size, then robot index (what a stable sort of the
+  /// robots by size gives). A move changes two sizes by one, so the order
+  /// is kept from move to move and an insertion sort mends it in about one
+  /// pass, where sorting afresh cost O(robots log robots) a move.
+  void sort_by_size() {
+    const auto before = [&](int a, int b) { return size(a) != size(b) ? size(a) < size(b) : a < b; };
+    for (std::size_t k = 1; k < by_size_.size(); ++k) {
+      const int r = by_size_[k];
+      std::size_t j = k;
+      for (; j > 0 && before(r, by_size_[j - 1]); --j) by_size_[j] = by_size_[j - 1];
+      by_size_[j] = r;
+    }
   }
 
   bool take_from_larger_neighbour(int receiver) {
@@ -322,13 +345,18 @@ class Redistribution {
       }
     }
     if (!candidates.empty()) {
-      std::vector<int> others;
-      for (int r = 0; r < robots(); ++r) {
-        if (r != receiver) others.push_back(explore_[static_cast<std::size_t>(r)]);
-      }
-      const detail::RewardInput in{
-          &grid_, &distances_, current, previous_[static_cast<std::size_t>(receiver)], &others, 0.5, 0.5};
-      transfer(receiver, current, candidates[detail::best_reward(in, candidates)]);
+      const detail::RewardInput in{&grid_,
+                                   &distances_,
+                                   current,
+                                   previous_[static_cast<std::size_t>(receiver)],
+                                   &explorers_.cells(),
+                                   receiver,
+                                   0.5,
+                                   0.5,
+                                   explorers_.sum_at_least(receiver)};
+      const detail::RewardChoice choice = detail::choose_by_reward(in, candidates);
+      explorers_.summed(receiver, choice.largest_sum, grid_.cell(candidates[choice.largest_at]));
+      transfer(receiver, current, candidates[choice.index]);
       return true;
     }
     return take_nearest_to_start(receiver, allows);
@@ -339,13 +367,8 @@ class Redistribution {
     // Candidates are sorted by distance first and checked for connectivity
     // only then, since that check is the expensive part.
     const Cell start = grid_.cell(problem_.start_index(receiver));
-    struct Candidate {
-      long long d2;
-      int cell;
-      int from;
-      bool operator<(const Candidate& o) const { return d2 != o.d2 ? d2 < o.d2 : cell < o.cell; }
-    };
-    std::vector<Candidate> candidates;
+    std::vector<Candidate>& candidates = near_start_;
+    candidates.clear();
     std::array<int, 4> next{};
     work_ += static_cast<long long>(live_cells(receiver).size());
     for (int i : live_cells(receiver)) {
@@ -414,12 +437,17 @@ class Redistribution {
     --sizes_[static_cast<std::size_t>(donor)];
     ++sizes_[static_cast<std::size_t>(receiver)];
     previous_[static_cast<std::size_t>(receiver)] = from;
-    explore_[static_cast<std::size_t>(receiver)] = cell;
+    explore(receiver, cell);
     // The donor's exploration cell may just have left it.
     if (owner(explore_[static_cast<std::size_t>(donor)]) != donor) {
-      explore_[static_cast<std::size_t>(donor)] = problem_.start_index(donor);
+      explore(donor, problem_.start_index(donor));
       previous_[static_cast<std::size_t>(donor)] = -1;
     }
+  }
+
+  void explore(int r, int cell) {
+    explore_[static_cast<std::size_t>(r)] = cell;
+    explorers_.move(r, grid_.cell(cell));
   }
 
   /// Whether cell has a 4-neighbour in another sub-area.
@@ -511,9 +539,13 @@ class Redistribution {
   const Grid& grid_;
   Neighbourhoods neighbourhoods_;
   detail::EuclideanDistances distances_;
+  /// explore_ as cells, with bounds that let most free-rule choices skip the
+  /// reward's sums.
+  detail::ExplorerCells explorers_;
   std::vector<int>& owner_;
   const Deadline& deadline_;
   std::vector<int> sizes_;
+  std::vector<int> by_size_;  ///< the robots, smallest sub-area first (sort_by_size)
   std::vector<std::vector<int>> cells_;
   std::vector<bool> cuts_valid_;
   std::vector<bool> has_given_;  ///< gave a cell away since its list was last pruned
@@ -523,6 +555,7 @@ class Redistribution {
   std::vector<char> is_cut_;
   std::vector<int> order_;
   std::vector<DfsFrame> dfs_stack_;
+  std::vector<Candidate> near_start_;  ///< take_nearest_to_start's, kept so that a call allocates nothing
   std::vector<int> explore_;
   std::vector<int> previous_;
   std::vector<char> is_start_;

@@ -126,7 +126,8 @@ class Rpep {
         unclaimed_(static_cast<std::size_t>(grid_.size()), 0),
         mark_(static_cast<std::size_t>(grid_.size()), 0),
         field_(grid_),
-        distances_(grid_) {
+        distances_(grid_),
+        explorers_(problem) {
     for (int i = 0; i < grid_.size(); ++i) {
       if (!grid_.is_free(i)) continue;
       unclaimed_[static_cast<std::size_t>(i)] = 1;
@@ -174,6 +175,7 @@ class Rpep {
     claim(r, to);
     e.previous = from;
     e.current = to;
+    explorers_.move(r, grid_.cell(to));
   }
 
   void step(int r) {
@@ -185,7 +187,8 @@ class Rpep {
   /// Free state: a free neighbour of the exploration cell, chosen by RF.
   bool free_step(int r) {
     const Explorer& e = robots_[static_cast<std::size_t>(r)];
-    std::vector<int> candidates;
+    std::vector<int>& candidates = free_candidates_;
+    candidates.clear();
     std::array<int, 4> next{};
     const int n = grid_.free_neighbours(e.current, next);
     for (int k = 0; k < n; ++k) {
@@ -198,13 +201,12 @@ class Rpep {
       move_to(r, e.current, candidates.front());
       return true;
     }
-    others_.clear();
-    for (std::size_t j = 0; j < robots_.size(); ++j) {
-      if (static_cast<int>(j) != r) others_.push_back(robots_[j].current);
-    }
-    const detail::RewardInput in{&grid_,   &distances_, e.current, e.previous,
-                                 &others_, params_.k1,  params_.k2};
-    move_to(r, e.current, candidates[detail::best_reward(in, candidates)]);
+    const detail::RewardInput in{&grid_,     &distances_,         e.current,
+                                 e.previous, &explorers_.cells(), r,
+                                 params_.k1, params_.k2,          explorers_.sum_at_least(r)};
+    const detail::RewardChoice choice = detail::choose_by_reward(in, candidates);
+    explorers_.summed(r, choice.largest_sum, grid_.cell(candidates[choice.largest_at]));
+    move_to(r, e.current, candidates[choice.index]);
     return true;
   }
 
@@ -368,7 +370,7 @@ class Rpep {
   std::vector<int> owner_;
   std::vector<char> unclaimed_;  ///< free and not yet claimed, per cell
   std::vector<Explorer> robots_;
-  std::vector<int> others_;
+  std::vector<int> free_candidates_;  ///< free_step's, kept so that a step allocates nothing
   int remaining_ = 0;
   double sum_row_ = 0.0;
   double sum_col_ = 0.0;
@@ -378,6 +380,9 @@ class Rpep {
   static constexpr int kUnreached = DistanceField::kUnreached;
   DistanceField field_;  ///< from g_FG
   detail::EuclideanDistances distances_;
+  /// The exploration cells as cells, and bounds that let most free steps
+  /// skip the reward's sums.
+  detail::ExplorerCells explorers_;
 };
 
 }  // namespace
