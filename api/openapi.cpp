@@ -66,13 +66,14 @@ constexpr std::string_view kDocument = R"openapi({
         "summary": "A done plan in a fleet format, rendered from its stored result (docs/exports.md); a cells map is rendered in 1 m cells from [0, 0].",
         "parameters": [
           {"name": "format", "in": "query", "required": true, "schema": {"type": "string", "enum": ["vda5050", "nav_path", "geojson", "csv"]}},
-          {"name": "max_nodes", "in": "query", "required": false, "schema": {"type": "integer", "minimum": 1}, "description": "vda5050 only: the first N nodes of each order are its base (released), the rest its horizon."}
+          {"name": "max_nodes", "in": "query", "required": false, "schema": {"type": "integer", "minimum": 1}, "description": "vda5050 only: the first N nodes of each order are its base (released), the rest its horizon."},
+          {"name": "manufacturer", "in": "query", "required": false, "schema": {"type": "string", "minLength": 1, "maxLength": 100, "pattern": "^[^/+#\\u0000-\\u001f\\u007f]+$"}, "description": "vda5050 only: the orders' manufacturer (one MQTT topic level); empty when not given."}
         ],
         "responses": {
           "200": {"description": "The export, as a download (Content-Disposition: attachment; filename=\"ID-FORMAT.EXT\").",
                   "headers": {"Content-Disposition": {"schema": {"type": "string"}}},
                   "content": {"application/json": {"schema": {"type": "object"}, "description": "vda5050: {orders: [VDA 5050 2.0 order]}; nav_path: {paths: [{robot_id, path: nav_msgs/Path}]}"},
-                              "application/geo+json": {"schema": {"type": "object"}, "description": "A FeatureCollection in map-frame metres (not WGS 84)."},
+                              "application/geo+json": {"schema": {"type": "object"}, "description": "A FeatureCollection in WGS 84 [lon, lat] when the map has a georeference, else in map-frame metres; its coordinates_in member says which."},
                               "text/csv": {"schema": {"type": "string"}, "description": "robot,seq,x,y"}}},
           "400": {"$ref": "#/components/responses/Problem"},
           "404": {"$ref": "#/components/responses/Problem"},
@@ -151,7 +152,19 @@ constexpr std::string_view kDocument = R"openapi({
           "image": {"$ref": "#/components/schemas/ImageMap"},
           "coverage_cell_m": {"type": "number", "minimum": 0.0001, "maximum": 1000, "description": "Side of a coverage cell; the map's resolution by default."},
           "unknown_is": {"type": "string", "enum": ["obstacle", "free"], "default": "obstacle"},
-          "frame_id": {"type": "string", "pattern": "^[A-Za-z0-9_./:-]{1,100}$", "default": "map"}
+          "frame_id": {"type": "string", "pattern": "^[A-Za-z0-9_./:-]{1,100}$", "default": "map"},
+          "georeference": {"$ref": "#/components/schemas/Georeference"}
+        }
+      },
+      "Georeference": {
+        "type": "object",
+        "description": "Where the map frame lies on the Earth: the WGS 84 position of its origin (x = y = 0) and the compass bearing of its +x axis. With it, the geojson export is in WGS 84 longitude and latitude (docs/exports.md).",
+        "additionalProperties": false,
+        "required": ["latitude", "longitude"],
+        "properties": {
+          "latitude": {"type": "number", "minimum": -85, "maximum": 85, "description": "Degrees north."},
+          "longitude": {"type": "number", "minimum": -180, "maximum": 180, "description": "Degrees east."},
+          "heading": {"type": "number", "minimum": -360, "maximum": 360, "default": 90, "description": "Degrees clockwise from true north of the map frame's +x axis; 90 = +x east (ENU)."}
         }
       },
       "RobotRequest": {
@@ -236,7 +249,8 @@ constexpr std::string_view kDocument = R"openapi({
         "required": ["frame_id", "coverage_cell_m", "origin", "rows", "cols"],
         "properties": {"frame_id": {"type": "string"}, "coverage_cell_m": {"type": "number"},
                        "origin": {"type": "array", "items": {"type": "number"}, "minItems": 3, "maxItems": 3},
-                       "rows": {"type": "integer"}, "cols": {"type": "integer"}}
+                       "rows": {"type": "integer"}, "cols": {"type": "integer"},
+                       "georeference": {"$ref": "#/components/schemas/Georeference"}}
       },
       "PlanResponse": {
         "allOf": [{"$ref": "#/components/schemas/PlanResult"}, {"type": "object", "required": ["id"], "properties": {"id": {"type": "string"}}}]

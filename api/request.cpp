@@ -88,9 +88,9 @@ ParseResult parse_plan_request(const json& body, const RequestLimits& limits) {
     check_reachability(problem, map.world, errors);
   }
   if (!errors.empty()) return invalid_request(errors);
-  return PlanRequest{std::move(problem),      options.plan,
-                     options.timeout_ms,      map.frame,
-                     std::move(map.frame_id), std::move(robots.motion)};
+  return PlanRequest{
+      std::move(problem),       options.plan,    options.timeout_ms, map.frame, std::move(map.frame_id),
+      std::move(robots.motion), map.georeference};
 }
 
 namespace {

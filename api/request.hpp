@@ -11,6 +11,7 @@
 #include "api/error.hpp"
 #include "core/options.hpp"
 #include "core/problem.hpp"
+#include "core/world/georeference.hpp"
 #include "core/world/map_frame.hpp"
 
 namespace gridsweep::api {
@@ -44,6 +45,8 @@ struct PlanRequest {
   std::optional<MapFrame> frame;
   std::string frame_id = "map";     ///< the map frame's name (ROS frame_id, VDA 5050 mapId)
   std::vector<RobotMotion> motion;  ///< one per robot, request order
+  /// map.georeference: where the map frame lies on the Earth (world maps only).
+  std::optional<Georeference> georeference = std::nullopt;
 };
 
 using ParseResult = std::variant<PlanRequest, ProblemDetails>;

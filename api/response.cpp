@@ -75,11 +75,18 @@ json robots_json(const PlanRequest& request, const Plan& plan, RobotDetail detai
 
 json map_frame_json(const PlanRequest& request) {
   const MapFrame& frame = *request.frame;
-  return {{"frame_id", request.frame_id},
-          {"coverage_cell_m", frame.cell_m},
-          {"origin", json::array({frame.origin.x, frame.origin.y, frame.origin.yaw})},
-          {"rows", frame.rows},
-          {"cols", frame.cols}};
+  json out = {{"frame_id", request.frame_id},
+              {"coverage_cell_m", frame.cell_m},
+              {"origin", json::array({frame.origin.x, frame.origin.y, frame.origin.yaw})},
+              {"rows", frame.rows},
+              {"cols", frame.cols}};
+  // Echoed so that the exports, which read the stored document alone, can
+  // write WGS 84.
+  if (const auto& geo = request.georeference) {
+    out["georeference"] = {
+        {"latitude", geo->latitude_deg}, {"longitude", geo->longitude_deg}, {"heading", geo->heading_deg}};
+  }
+  return out;
 }
 
 void add_world_metrics(const MapFrame& frame, const Metrics& m, json& metrics) {

@@ -2,6 +2,8 @@
 
 #include <cerrno>
 #include <charconv>
+#include <chrono>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <iostream>
@@ -22,7 +24,8 @@ namespace gridsweep::server {
 namespace {
 
 constexpr std::string_view kUsage =
-    "usage: gridsweep plan FILE|- [--pretty] [--format FORMAT] [--max-nodes N] [--threads N]\n"
+    "usage: gridsweep plan FILE|- [--pretty] [--format FORMAT] [--max-nodes N]\n"
+    "                      [--manufacturer NAME] [--threads N]\n"
     "\n"
     "Plans the request in FILE (- reads standard input) and prints the response\n"
     "JSON on standard output; --pretty indents it (a path one cell a line).\n"
@@ -30,10 +33,12 @@ constexpr std::string_view kUsage =
     "--format json        the response (the default)\n"
     "--format vda5050     VDA 5050 2.0 orders, one a robot (docs/exports.md)\n"
     "--format nav_path    nav_msgs/Path poses, one path a robot\n"
-    "--format geojson     paths and sub-areas as GeoJSON in map-frame metres\n"
+    "--format geojson     paths and sub-areas as GeoJSON: WGS 84 with a\n"
+    "                     map.georeference, else map-frame metres\n"
     "--format csv         robot,seq,x,y: one row a waypoint\n"
     "--max-nodes N        vda5050 only: release the first N nodes of each order\n"
     "                     (the base) and send the rest as its horizon\n"
+    "--manufacturer NAME  vda5050 only: the orders' manufacturer (default empty)\n"
     "--threads N          threads the refinement may use (1 to 64), in place of\n"
     "                     options.threads; the plan is the same whatever N\n"
     "\n"
@@ -42,7 +47,11 @@ constexpr std::string_view kUsage =
     "  1  internal error: a problem document (status 500) on standard error\n"
     "  2  bad input: usage, an unreadable FILE, or a malformed or invalid\n"
     "     request (a problem document, status 400 or 422, on standard error)\n"
-    "  3  the plan missed options.timeout_ms: a problem document (status 504)\n";
+    "  3  the plan missed options.timeout_ms: a problem document (status 504)\n"
+    "\n"
+    "environment:\n"
+    "  SOURCE_DATE_EPOCH  seconds since 1970: the vda5050 timestamp, in place of\n"
+    "                     the clock's now, for exports that repeat byte for byte\n";
 
 struct PlanArgs {
   std::string file;
@@ -58,23 +67,49 @@ bool usage_error(std::ostream& err, const std::string& message) {
   return false;
 }
 
-// --format and --max-nodes together; the export query's own checks give
-// the messages, named by flag instead of query parameter.
-bool read_export_flags(const std::optional<std::string>& format, const std::optional<std::string>& max_nodes,
-                       PlanArgs& out, std::ostream& err) {
+struct ExportFlags {
+  std::optional<std::string> format;
+  std::optional<std::string> max_nodes;
+  std::optional<std::string> manufacturer;
+};
+
+// SOURCE_DATE_EPOCH (the reproducible-builds convention): whole seconds
+// since 1970, for exports whose bytes must repeat; a malformed value is an
+// error rather than a silent fall back to the clock.
+bool read_source_date_epoch(api::ExportQuery& query, std::ostream& err) {
+  const char* value = std::getenv("SOURCE_DATE_EPOCH");
+  if (value == nullptr) return true;
+  const std::string_view text(value);
+  long long seconds = -1;
+  const auto [stop, error] = std::from_chars(text.data(), text.data() + text.size(), seconds);
+  if (text.empty() || error != std::errc() || stop != text.data() + text.size() || seconds < 0) {
+    return usage_error(err,
+                       "SOURCE_DATE_EPOCH must be whole seconds since 1970, got '" + std::string(text) + "'");
+  }
+  query.rendered_at = std::chrono::system_clock::time_point(std::chrono::seconds(seconds));
+  return true;
+}
+
+// --format, --max-nodes and --manufacturer together; the export query's own
+// checks give the messages, named by flag instead of query parameter.
+bool read_export_flags(const ExportFlags& flags, PlanArgs& out, std::ostream& err) {
+  const auto& format = flags.format;
   if (format && *format != "json" && !api::export_format_from(*format)) {
     return usage_error(err, "--format must be one of " + std::string(kFormats) + ", got '" + *format + "'");
   }
-  if (max_nodes && format != "vda5050")
+  if (flags.max_nodes && format != "vda5050")
     return usage_error(err, "--max-nodes applies to --format vda5050 only");
+  if (flags.manufacturer && format != "vda5050")
+    return usage_error(err, "--manufacturer applies to --format vda5050 only");
   if (!format || *format == "json") return true;
-  auto query = api::parse_export_query(format, max_nodes);
+  auto query = api::parse_export_query(format, flags.max_nodes, flags.manufacturer);
   if (const auto* problem = std::get_if<api::ProblemDetails>(&query)) {
-    const std::string message = problem->errors.empty() ? problem->detail : problem->errors.front().message;
-    return usage_error(err, "--max-nodes " + message);
+    const api::FieldError fault = problem->errors.empty() ? api::FieldError{} : problem->errors.front();
+    const std::string flag = fault.path == "/query/manufacturer" ? "--manufacturer " : "--max-nodes ";
+    return usage_error(err, flag + (problem->errors.empty() ? problem->detail : fault.message));
   }
   out.export_query = std::get<api::ExportQuery>(query);
-  return true;
+  return read_source_date_epoch(*out.export_query, err);
 }
 
 // --threads N: an integer from 1 to kMaxThreads.
@@ -93,13 +128,12 @@ bool read_threads_flag(const std::string& value, PlanArgs& out, std::ostream& er
 std::optional<PlanArgs> parse_args(const std::vector<std::string>& args, std::ostream& err) {
   PlanArgs out;
   bool have_file = false;
-  std::optional<std::string> format;
-  std::optional<std::string> max_nodes;
+  ExportFlags flags;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& arg = args[i];
     if (arg == "--pretty") {
       out.pretty = true;
-    } else if (arg == "--format" || arg == "--max-nodes" || arg == "--threads") {
+    } else if (arg == "--format" || arg == "--max-nodes" || arg == "--manufacturer" || arg == "--threads") {
       if (i + 1 == args.size()) {
         usage_error(err, arg + " needs a value");
         return std::nullopt;
@@ -108,7 +142,9 @@ std::optional<PlanArgs> parse_args(const std::vector<std::string>& args, std::os
       if (arg == "--threads") {
         if (!read_threads_flag(value, out, err)) return std::nullopt;
       } else {
-        (arg == "--format" ? format : max_nodes) = value;
+        (arg == "--format"      ? flags.format
+         : arg == "--max-nodes" ? flags.max_nodes
+                                : flags.manufacturer) = value;
       }
     } else if (arg != "-" && arg.starts_with("-")) {
       err << "gridsweep plan: unknown option " << arg << "\n" << kUsage;
@@ -125,7 +161,7 @@ std::optional<PlanArgs> parse_args(const std::vector<std::string>& args, std::os
     err << "gridsweep plan: FILE is required (- for standard input)\n" << kUsage;
     return std::nullopt;
   }
-  if (!read_export_flags(format, max_nodes, out, err)) return std::nullopt;
+  if (!read_export_flags(flags, out, err)) return std::nullopt;
   return out;
 }
 

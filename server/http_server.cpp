@@ -343,7 +343,7 @@ void HttpService::delete_plan(const httplib::Request& req, httplib::Response& re
 }
 
 void HttpService::export_plan(const httplib::Request& req, httplib::Response& res) {
-  for (const char* name : {"format", "max_nodes"}) {
+  for (const char* name : {"format", "max_nodes", "manufacturer"}) {
     if (req.get_param_value_count(name) > 1) {
       return reply_problem(res, make_problem(ErrorCode::kBadRequest, "the export query is invalid",
                                              {{std::string("/query/") + name, "must be given once"}}));
@@ -353,7 +353,7 @@ void HttpService::export_plan(const httplib::Request& req, httplib::Response& re
     if (!req.has_param(name)) return std::nullopt;
     return req.get_param_value(name);
   };
-  auto query = api::parse_export_query(param("format"), param("max_nodes"));
+  auto query = api::parse_export_query(param("format"), param("max_nodes"), param("manufacturer"));
   if (const auto* problem = std::get_if<api::ProblemDetails>(&query)) return reply_problem(res, *problem);
   ServiceAnswer answer = plans_.export_plan(req.matches[1], std::get<api::ExportQuery>(query));
   if (answer.problem) return reply(res, std::move(answer));

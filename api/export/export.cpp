@@ -2,6 +2,8 @@
 
 #include <array>
 #include <charconv>
+#include <cstdio>
+#include <ctime>
 #include <limits>
 
 #include <nlohmann/json.hpp>
@@ -36,7 +38,35 @@ std::optional<int> positive_int(const std::string& text) {
   return value;
 }
 
+// The name is an MQTT topic level of the order's route
+// (uagv/v2/<manufacturer>/<serialNumber>/order), so it may not hold the
+// level separator or the wildcards, nor control characters.
+std::optional<std::string> manufacturer_fault(const std::string& name) {
+  constexpr std::size_t kMaxLength = 100;
+  if (name.empty()) return "must not be empty (leave it out for the default, an empty manufacturer)";
+  if (name.size() > kMaxLength) return "must be at most " + std::to_string(kMaxLength) + " bytes";
+  for (const char c : name) {
+    if (c == '/' || c == '+' || c == '#') return "must not hold '/', '+' or '#' (MQTT topic characters)";
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
+      return std::string("must not hold control characters");
+  }
+  return std::nullopt;
+}
+
 }  // namespace
+
+std::string iso8601_utc(std::chrono::system_clock::time_point time) {
+  const auto since_epoch = std::chrono::duration_cast<std::chrono::milliseconds>(time.time_since_epoch());
+  const auto seconds = std::chrono::floor<std::chrono::seconds>(since_epoch);
+  const std::time_t whole = seconds.count();
+  std::tm utc{};
+  gmtime_r(&whole, &utc);
+  std::array<char, 32> text{};
+  const std::size_t length = std::strftime(text.data(), text.size(), "%Y-%m-%dT%H:%M:%S", &utc);
+  std::array<char, 8> millis{};
+  std::snprintf(millis.data(), millis.size(), ".%03dZ", static_cast<int>((since_epoch - seconds).count()));
+  return std::string(text.data(), length) + millis.data();
+}
 
 std::string_view to_string(ExportFormat format) {
   for (const FormatName& entry : kFormats) {
@@ -53,14 +83,20 @@ std::optional<ExportFormat> export_format_from(std::string_view name) {
 }
 
 std::variant<ExportQuery, ProblemDetails> parse_export_query(const std::optional<std::string>& format,
-                                                             const std::optional<std::string>& max_nodes) {
+                                                             const std::optional<std::string>& max_nodes,
+                                                             const std::optional<std::string>& manufacturer) {
   if (!format) return query_problem("/query/format", "is required: one of " + std::string(kFormatList));
   const auto parsed = export_format_from(*format);
   if (!parsed) {
     return query_problem("/query/format", "must be one of " + std::string(kFormatList) + ", got '" +
                                               echo_ascii(*format) + "'");
   }
-  ExportQuery query{*parsed, std::nullopt};
+  ExportQuery query;
+  query.format = *parsed;
+  if (manufacturer) {
+    if (auto fault = manufacturer_fault(*manufacturer)) return query_problem("/query/manufacturer", *fault);
+    query.manufacturer = *manufacturer;
+  }
   if (!max_nodes) return query;
   // Checked for every format, used by vda5050 only: a download form keeps
   // its field filled while the format changes.
@@ -79,7 +115,7 @@ std::variant<Export, ProblemDetails> render_export(const nlohmann::json& respons
   if (auto* problem = std::get_if<ProblemDetails>(&read)) return std::move(*problem);
   const ExportPlan& plan = std::get<ExportPlan>(read);
   switch (query.format) {
-    case ExportFormat::kVda5050: return render_vda5050(plan, query.max_nodes, pretty);
+    case ExportFormat::kVda5050: return render_vda5050(plan, query, pretty);
     case ExportFormat::kNavPath: return render_nav_path(plan, pretty);
     case ExportFormat::kGeoJson: return render_geojson(plan, pretty);
     case ExportFormat::kCsv: return render_csv(plan);

@@ -54,6 +54,33 @@ Read read_assignment(const json& document, ExportPlan& plan, int robots) {
   return std::nullopt;
 }
 
+// map_frame.georeference as the response writes it: degrees, in the ranges
+// the request parser allows.
+Read read_georeference(const json& frame, ExportPlan& plan) {
+  const auto it = frame.find("georeference");
+  if (it == frame.end()) return std::nullopt;
+  if (!it->is_object()) return Fault{"/map_frame/georeference", "must be an object"};
+  struct Angle {
+    const char* name;
+    int limit;
+    double* into;
+  };
+  Georeference geo;
+  for (const Angle& angle :
+       {Angle{"latitude", 85, &geo.latitude_deg}, Angle{"longitude", 180, &geo.longitude_deg},
+        Angle{"heading", 360, &geo.heading_deg}}) {
+    const auto value = it->find(angle.name);
+    if (value == it->end() || !is_finite_number(*value) || std::abs(value->get<double>()) > angle.limit) {
+      const std::string limit = std::to_string(angle.limit);
+      return Fault{std::string("/map_frame/georeference/") + angle.name,
+                   "must be a number of degrees in [-" + limit + ", " + limit + "]"};
+    }
+    *angle.into = value->get<double>();
+  }
+  plan.georeference = geo;
+  return std::nullopt;
+}
+
 Read read_map_frame(const json& document, ExportPlan& plan) {
   const auto it = document.find("map_frame");
   if (it == document.end()) {
@@ -82,7 +109,7 @@ Read read_map_frame(const json& document, ExportPlan& plan) {
   plan.frame_id = id->get<std::string>();
   plan.frame.cell_m = cell->get<double>();
   plan.frame.origin = {(*origin)[0].get<double>(), (*origin)[1].get<double>(), (*origin)[2].get<double>()};
-  return std::nullopt;
+  return read_georeference(frame, plan);
 }
 
 Read read_path(const json& value, const std::string& where, const MapFrame& frame, std::vector<Cell>& path) {

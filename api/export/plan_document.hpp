@@ -1,5 +1,6 @@
 #pragma once
 
+#include <optional>
 #include <string>
 #include <variant>
 #include <vector>
@@ -8,6 +9,7 @@
 
 #include "api/error.hpp"
 #include "core/grid.hpp"
+#include "core/world/georeference.hpp"
 #include "core/world/map_frame.hpp"
 
 namespace gridsweep::api {
@@ -31,7 +33,8 @@ struct ExportPlan {
   std::string plan_id;  ///< empty when the document has no id (the CLI)
   std::string frame_id = "map";
   MapFrame frame;
-  bool unit_frame = false;  ///< the document has no map_frame (a `cells` map)
+  bool unit_frame = false;                   ///< the document has no map_frame (a `cells` map)
+  std::optional<Georeference> georeference;  ///< map_frame.georeference, when the request gave one
   std::vector<ExportRobot> robots;
   std::vector<int> owner;  ///< assignment, row-major; -1 for no robot
 };

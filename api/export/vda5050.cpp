@@ -48,9 +48,15 @@ std::string order_id(const ExportPlan& plan, const ExportRobot& robot) {
   return plan.plan_id.empty() ? robot.id : plan.plan_id + ":" + robot.id;
 }
 
+struct OrderHeader {
+  std::string timestamp;
+  std::string manufacturer;
+};
+
 // The base is the first `max_nodes` nodes and the edges between them; the
 // rest is the horizon, which a fleet manager releases with order updates.
-json order_json(const ExportPlan& plan, const ExportRobot& robot, std::optional<int> max_nodes) {
+json order_json(const ExportPlan& plan, const ExportRobot& robot, const OrderHeader& header,
+                std::optional<int> max_nodes) {
   const std::size_t count = robot.waypoints.size();
   const std::size_t base = max_nodes ? std::min(count, static_cast<std::size_t>(*max_nodes)) : count;
   json nodes = json::array();
@@ -59,16 +65,26 @@ json order_json(const ExportPlan& plan, const ExportRobot& robot, std::optional<
     nodes.push_back(node_json(plan, robot, i, i < base));
     if (i + 1 < count) edges.push_back(edge_json(plan, robot, i, i + 1 < base));
   }
-  return {{"headerId", 0},      {"timestamp", ""},           {"version", kProtocolVersion},
-          {"manufacturer", ""}, {"serialNumber", robot.id},  {"orderId", order_id(plan, robot)},
-          {"orderUpdateId", 0}, {"nodes", std::move(nodes)}, {"edges", std::move(edges)}};
+  return {{"headerId", 0},
+          {"timestamp", header.timestamp},
+          {"version", kProtocolVersion},
+          {"manufacturer", header.manufacturer},
+          {"serialNumber", robot.id},
+          {"orderId", order_id(plan, robot)},
+          {"orderUpdateId", 0},
+          {"nodes", std::move(nodes)},
+          {"edges", std::move(edges)}};
 }
 
 }  // namespace
 
-Export render_vda5050(const ExportPlan& plan, std::optional<int> max_nodes, bool pretty) {
+Export render_vda5050(const ExportPlan& plan, const ExportQuery& query, bool pretty) {
+  // One time for every order of the export: they are sent together.
+  const OrderHeader header{iso8601_utc(query.rendered_at.value_or(std::chrono::system_clock::now())),
+                           query.manufacturer};
   json orders = json::array();
-  for (const ExportRobot& robot : plan.robots) orders.push_back(order_json(plan, robot, max_nodes));
+  for (const ExportRobot& robot : plan.robots)
+    orders.push_back(order_json(plan, robot, header, query.max_nodes));
   return {json_body({{"orders", std::move(orders)}}, pretty), "application/json", "json"};
 }
 

@@ -5,6 +5,7 @@
 
 #include "api/request/fields.hpp"
 #include "core/grid.hpp"
+#include "core/world/georeference.hpp"
 #include "core/world/map_frame.hpp"
 #include "core/world/occupancy.hpp"
 
@@ -23,6 +24,7 @@ struct ParsedMap {
   std::string frame_id = "map";
   std::optional<OccupancyRaster> raster;
   bool unknown_is_free = false;
+  std::optional<Georeference> georeference;  ///< map.georeference, world maps only
 };
 
 /// Reads /map, in whichever of its forms the request gives.

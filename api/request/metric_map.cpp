@@ -256,6 +256,37 @@ std::optional<std::string> read_frame_id(const json& map, Errors& errors) {
   return std::nullopt;
 }
 
+// One angle of map.georeference; `fallback` stands in when it is left out,
+// and nullopt (with an error) when it is wrong or required and missing.
+std::optional<double> read_degrees(const json& object, const char* name, double lo, double hi,
+                                   std::optional<double> fallback, Errors& errors) {
+  const std::string path = std::string("/map/georeference/") + name;
+  const json* value = find_field(object, name);
+  if (value != nullptr) return number_in(*value, lo, hi, path, errors);
+  if (!fallback) errors.add(path, "is required, in degrees");
+  return fallback;
+}
+
+// map.georeference: the map frame's origin on the Earth. Latitudes stop at
+// 85 degrees because the local tangent plane the exports use grows too
+// coarse nearer the poles.
+std::optional<Georeference> read_georeference(const json& map, Errors& errors) {
+  const json* value = find_field(map, "georeference");
+  if (value == nullptr) return std::nullopt;
+  if (!value->is_object()) {
+    errors.add("/map/georeference",
+               "must be an object {latitude, longitude, heading} in degrees, got " + describe(*value));
+    return std::nullopt;
+  }
+  reject_unknown_fields(*value, "/map/georeference", "map.georeference", {"latitude", "longitude", "heading"},
+                        errors);
+  const auto latitude = read_degrees(*value, "latitude", -85.0, 85.0, std::nullopt, errors);
+  const auto longitude = read_degrees(*value, "longitude", -180.0, 180.0, std::nullopt, errors);
+  const auto heading = read_degrees(*value, "heading", -360.0, 360.0, Georeference{}.heading_deg, errors);
+  if (!latitude || !longitude || !heading) return std::nullopt;
+  return Georeference{*latitude, *longitude, *heading};
+}
+
 std::optional<double> read_coverage_cell(const json& map, const OccupancyRaster* raster, Errors& errors) {
   const json* value = find_field(map, "coverage_cell_m");
   if (value == nullptr) {
@@ -276,8 +307,10 @@ ParsedMap parse_world_map(const json& map, const RequestLimits& limits, Errors& 
   ParsedMap out;
   out.world = true;
   reject_unknown_fields(map, "/map", "map",
-                        {"occupancy", "image", "coverage_cell_m", "unknown_is", "frame_id"}, errors);
+                        {"occupancy", "image", "coverage_cell_m", "unknown_is", "frame_id", "georeference"},
+                        errors);
   const auto frame_id = read_frame_id(map, errors);
+  out.georeference = read_georeference(map, errors);
   const auto unknown_is_free = read_unknown_is_free(map, errors);
   std::optional<OccupancyRaster> raster = map.contains("occupancy")
                                               ? parse_occupancy(map["occupancy"], limits, errors)

@@ -4,7 +4,9 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <chrono>
 #include <cstdlib>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -204,7 +206,13 @@ TEST_F(Cli, RefusesTwoFiles) {
 
 // ---- gridsweep plan --format: the fleet exports ---------------------------
 
+// The golden exports' clock, for the CLI (its own process reads it).
+void fix_export_clock() {
+  ::setenv("SOURCE_DATE_EPOCH", std::to_string(gridsweep::testing_support::kGoldenExportEpoch).c_str(), 1);
+}
+
 TEST_F(Cli, PrintsEachExportOfAWorldUnitPlanAsItsGoldenFile) {
+  fix_export_clock();
   const fs::path request = kExamples / "warehouse-metres.request.json";
   for (const char* format : {"vda5050", "nav_path"}) {
     const Run run = gridsweep("plan --pretty --format " + std::string(format) + " " + quoted(request));
@@ -223,10 +231,49 @@ TEST_F(Cli, PrintsEachExportOfAWorldUnitPlanAsItsGoldenFile) {
 }
 
 TEST_F(Cli, PrintsACompactExportOnOneLine) {
+  fix_export_clock();
   const Run run = gridsweep("plan --format vda5050 " + quoted(kExamples / "small.request.json"));
   ASSERT_EQ(run.status, 0) << run.err;
   EXPECT_EQ(run.out.find('\n'), run.out.size() - 1);
   EXPECT_EQ(json::parse(run.out), json::parse(read_text(kExamples / "exports" / "small.vda5050.json")));
+}
+
+TEST_F(Cli, StampsVda5050OrdersWithTheClockAndTheManufacturer) {
+  ::unsetenv("SOURCE_DATE_EPOCH");
+  const auto before = std::chrono::floor<std::chrono::seconds>(std::chrono::system_clock::now());
+  const Run run =
+      gridsweep("plan --format vda5050 --manufacturer acme " + quoted(kExamples / "small.request.json"));
+  const auto after = std::chrono::system_clock::now();
+  ASSERT_EQ(run.status, 0) << run.err;
+  for (const json& order : json::parse(run.out)["orders"]) {
+    EXPECT_EQ(order["manufacturer"], "acme");
+    std::tm utc{};
+    const std::string stamp = order["timestamp"];
+    ASSERT_EQ(stamp.size(), 24u) << stamp;  // 2026-12-22T08:30:00.000Z
+    ASSERT_NE(::strptime(stamp.c_str(), "%Y-%m-%dT%H:%M:%S", &utc), nullptr) << stamp;
+    EXPECT_EQ(stamp.substr(19, 1), ".");
+    EXPECT_EQ(stamp.back(), 'Z');
+    const auto at = std::chrono::system_clock::from_time_t(::timegm(&utc));
+    EXPECT_LE(before, at) << stamp;
+    EXPECT_LE(at, after) << stamp;
+  }
+}
+
+TEST_F(Cli, RefusesAMalformedSourceDateEpochAndAManufacturerForOtherFormats) {
+  ::setenv("SOURCE_DATE_EPOCH", "yesterday", 1);
+  const Run bad_clock = gridsweep("plan --format vda5050 " + quoted(kExamples / "small.request.json"));
+  EXPECT_EQ(bad_clock.status, 2);
+  EXPECT_EQ(bad_clock.err.rfind("gridsweep plan: SOURCE_DATE_EPOCH must be whole seconds since 1970", 0), 0u)
+      << bad_clock.err;
+  const Run other =
+      gridsweep("plan --format csv --manufacturer acme " + quoted(kExamples / "small.request.json"));
+  EXPECT_EQ(other.status, 2);
+  EXPECT_EQ(other.err.rfind("gridsweep plan: --manufacturer applies to --format vda5050 only\n", 0), 0u)
+      << other.err;
+  const Run slash =
+      gridsweep("plan --format vda5050 --manufacturer a/b " + quoted(kExamples / "small.request.json"));
+  EXPECT_EQ(slash.status, 2);
+  EXPECT_EQ(slash.err.rfind("gridsweep plan: --manufacturer must not hold '/'", 0), 0u) << slash.err;
 }
 
 TEST_F(Cli, FormatJsonIsTheResponse) {

@@ -58,7 +58,8 @@ inline PlanRequest world_request(std::string_view ascii, const std::vector<Robot
   PlanOptions options;
   // Some test maps wall cells in; they are left out as -1.
   options.unreachable = UnreachablePolicy::kIgnore;
-  PlanRequest request{Problem(grid, core_robots), options, 30'000, std::nullopt, std::move(frame_id), motion};
+  PlanRequest request{Problem(grid, core_robots), options, 30'000,      std::nullopt,
+                      std::move(frame_id),        motion,  std::nullopt};
   request.frame = MapFrame{cell_m, origin, grid.rows(), grid.cols()};
   return request;
 }

@@ -1,5 +1,6 @@
 // Each fleet export checked against its format's fields, on every test map
 // and a rotated frame; plus the query parameters and broken documents.
+#include <chrono>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -256,6 +257,81 @@ TEST(GeoJson, PathsAreLineStringsThroughTheWaypoints) {
   }
 }
 
+TEST(GeoJson, SaysItsCoordinatesAreMapFrameMetresWithoutAGeoreference) {
+  for (const json& response : responses()) {
+    const json collection = rendered_json(response, ExportFormat::kGeoJson);
+    EXPECT_EQ(collection["coordinates_in"], "map_frame_m");
+    EXPECT_EQ(collection["map_frame"]["units"], "m");
+    EXPECT_FALSE(collection["map_frame"].contains("georeference"));
+  }
+}
+
+// Every position of a collection, in document order.
+std::vector<json> positions_of(const json& collection) {
+  std::vector<json> all;
+  const auto add = [&all](const json& list) {
+    for (const json& position : list) all.push_back(position);
+  };
+  for (const json& feature : collection["features"]) {
+    const json& geometry = feature["geometry"];
+    if (geometry["type"] == "LineString") add(geometry["coordinates"]);
+    for (const json& polygon : geometry["type"] == "MultiPolygon" ? geometry["coordinates"] : json::array()) {
+      for (const json& ring : polygon) add(ring);
+    }
+  }
+  return all;
+}
+
+struct DegreeLengths {
+  double latitude;
+  double longitude;
+  double heading;
+  double m_per_degree_north;  ///< published lengths of a degree on WGS 84
+  double m_per_degree_east;
+};
+
+// With a georeference every position is [lon, lat]: checked against the
+// published lengths of a degree of latitude and longitude (a plant-sized
+// map, so the tangent plane is exact to their digits), with +x east
+// (heading 90) on the equator and +x north (heading 0) at 45 degrees.
+TEST(GeoJson, WritesWgs84LongitudeAndLatitudeWithAGeoreference) {
+  for (const DegreeLengths& place : {DegreeLengths{0.0, 11.0, 90.0, 110574.2727, 111319.4908},
+                                     DegreeLengths{45.0, -73.5, 0.0, 111132.0, 78847.0}}) {
+    for (const json& response : responses()) {
+      json georeferenced = response;
+      georeferenced["map_frame"]["georeference"] = {
+          {"latitude", place.latitude}, {"longitude", place.longitude}, {"heading", place.heading}};
+      const json wgs84 = rendered_json(georeferenced, ExportFormat::kGeoJson);
+      EXPECT_EQ(wgs84["coordinates_in"], "wgs84_lon_lat_deg");
+      EXPECT_EQ(wgs84["map_frame"]["georeference"], georeferenced["map_frame"]["georeference"]);
+      const std::vector<json> metres = positions_of(rendered_json(response, ExportFormat::kGeoJson));
+      const std::vector<json> degrees = positions_of(wgs84);
+      ASSERT_EQ(metres.size(), degrees.size());
+      for (std::size_t i = 0; i < metres.size(); ++i) {
+        const double x = metres[i][0].get<double>();
+        const double y = metres[i][1].get<double>();
+        const double east = place.heading == 90.0 ? x : -y;
+        const double north = place.heading == 90.0 ? y : x;
+        // 1e-5 of the offset: the published lengths' own digits.
+        EXPECT_NEAR(degrees[i][0].get<double>(), place.longitude + east / place.m_per_degree_east,
+                    1e-5 * std::abs(east) / place.m_per_degree_east + 1e-9);
+        EXPECT_NEAR(degrees[i][1].get<double>(), place.latitude + north / place.m_per_degree_north,
+                    1e-5 * std::abs(north) / place.m_per_degree_north + 1e-9);
+      }
+    }
+  }
+}
+
+TEST(ExportDocument, RefusesAGeoreferenceOutOfRange) {
+  json response = responses().front();
+  response["map_frame"]["georeference"] = {{"latitude", 91}, {"longitude", 0}, {"heading", 0}};
+  auto rendered = render_export(response, {ExportFormat::kGeoJson, std::nullopt});
+  const auto* problem = std::get_if<ProblemDetails>(&rendered);
+  ASSERT_NE(problem, nullptr);
+  ASSERT_EQ(problem->errors.size(), 1u);
+  EXPECT_EQ(problem->errors[0].path, "/map_frame/georeference/latitude");
+}
+
 // ---- CSV -----------------------------------------------------------------
 
 // RFC 4180 fields of one line; enough for what the export writes.
@@ -417,6 +493,38 @@ TEST(ExportQuery, RefusesMaxNodesThatIsNotAPositiveInteger) {
     const FieldError fault = query_fault(std::string("vda5050"), std::string(text));
     EXPECT_EQ(fault.path, "/query/max_nodes") << text;
     EXPECT_EQ(fault.message, "must be an integer in [1, 2147483647], got '" + std::string(text) + "'");
+  }
+}
+
+TEST(ExportQuery, TakesAManufacturerThatCanBeAnMqttTopicLevel) {
+  auto parsed = parse_export_query(std::string("vda5050"), std::nullopt, std::string("Acme Robotics GmbH"));
+  ASSERT_TRUE(std::holds_alternative<ExportQuery>(parsed));
+  EXPECT_EQ(std::get<ExportQuery>(parsed).manufacturer, "Acme Robotics GmbH");
+  EXPECT_EQ(std::get<ExportQuery>(parse_export_query(std::string("vda5050"), std::nullopt)).manufacturer, "");
+  for (const std::string& bad :
+       std::vector<std::string>{"", "a/b", "a+", "#", "a\tb", std::string(101, 'm')}) {
+    auto refused = parse_export_query(std::string("vda5050"), std::nullopt, bad);
+    const auto* problem = std::get_if<ProblemDetails>(&refused);
+    ASSERT_NE(problem, nullptr) << bad;
+    ASSERT_EQ(problem->errors.size(), 1u);
+    EXPECT_EQ(problem->errors[0].path, "/query/manufacturer") << bad;
+  }
+}
+
+TEST(Vda5050, TimestampIsIso8601UtcToTheMillisecond) {
+  using std::chrono::system_clock;
+  EXPECT_EQ(iso8601_utc(system_clock::time_point{}), "1970-01-01T00:00:00.000Z");
+  // 2024-02-29 (a leap day) 23:59:59.999
+  const auto leap = system_clock::time_point(std::chrono::milliseconds(1709251199999));
+  EXPECT_EQ(iso8601_utc(leap), "2024-02-29T23:59:59.999Z");
+  const json response = planned(world_request(test_maps()[0], {{"a", {0, 0}}}, 0.5, {}));
+  ExportQuery query{ExportFormat::kVda5050, std::nullopt};
+  query.rendered_at = leap + std::chrono::microseconds(700);  // below a millisecond: cut, not rounded
+  query.manufacturer = "acme";
+  const json orders = json::parse(std::get<Export>(render_export(response, query)).body)["orders"];
+  for (const json& order : orders) {
+    EXPECT_EQ(order["timestamp"], "2024-02-29T23:59:59.999Z");
+    EXPECT_EQ(order["manufacturer"], "acme");
   }
 }
 

@@ -6,6 +6,7 @@
 // When an export changes on purpose, regenerate them with
 //   GRIDSWEEP_UPDATE_GOLDEN=1 ctest --test-dir build -L api -R GoldenExport
 // and review the diff before committing it.
+#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -54,7 +55,10 @@ class GoldenExports : public ::testing::TestWithParam<GoldenExport> {};
 TEST_P(GoldenExports, MatchTheCheckedInFile) {
   const GoldenExport& golden = GetParam();
   const auto response = nlohmann::json::parse(read_text(kExamples / (golden.example + ".response.json")));
-  auto rendered = render_export(response, {golden.format, golden.max_nodes}, true);
+  ExportQuery query{golden.format, golden.max_nodes};
+  query.rendered_at =
+      std::chrono::system_clock::time_point(std::chrono::seconds(testing_support::kGoldenExportEpoch));
+  auto rendered = render_export(response, query, true);
   ASSERT_TRUE(std::holds_alternative<Export>(rendered)) << to_json(std::get<ProblemDetails>(rendered)).dump();
   const std::string& text = std::get<Export>(rendered).body;
   const fs::path file = kExamples / "exports" / golden.file;

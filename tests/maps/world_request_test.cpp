@@ -374,6 +374,43 @@ TEST(WorldMap, UnknownIsAndFrameId) {
                                "must be 1 to 100 letters, digits or _ - . / :, got the string \"my map\""));
 }
 
+TEST(WorldRequest, TakesAGeoreference) {
+  json map = warehouse_map();
+  map["georeference"] = {{"latitude", 48.137}, {"longitude", 11.575}, {"heading", 30.5}};
+  const auto result = parse(world_request(map, {position_robot("r1", 0.3, 0.2)}));
+  ASSERT_NE(accepted(result), nullptr);
+  ASSERT_TRUE(accepted(result)->georeference.has_value());
+  EXPECT_EQ(accepted(result)->georeference->latitude_deg, 48.137);
+  EXPECT_EQ(accepted(result)->georeference->longitude_deg, 11.575);
+  EXPECT_EQ(accepted(result)->georeference->heading_deg, 30.5);
+  // The heading defaults to 90: +x points east, as in ROS's ENU frames.
+  map["georeference"].erase("heading");
+  const auto east = parse(world_request(map, {position_robot("r1", 0.3, 0.2)}));
+  ASSERT_NE(accepted(east), nullptr);
+  EXPECT_EQ(accepted(east)->georeference->heading_deg, 90.0);
+  const auto none = parse(warehouse_request({position_robot("r1", 0.3, 0.2)}));
+  ASSERT_NE(accepted(none), nullptr);
+  EXPECT_FALSE(accepted(none)->georeference.has_value());
+}
+
+TEST(WorldMap, GeoreferenceErrorsPointAtTheField) {
+  json map = warehouse_map();
+  const auto refused = [&map](json georeference, const std::string& path, const std::string& message) {
+    map["georeference"] = std::move(georeference);
+    return only_field_error(world_request(map, {position_robot("r1", 0.3, 0.2)}), path, message);
+  };
+  EXPECT_TRUE(refused({{"latitude", 86}, {"longitude", 0}}, "/map/georeference/latitude",
+                      "must be a number from -85 to 85, got 86"));
+  EXPECT_TRUE(refused({{"latitude", 10}}, "/map/georeference/longitude", "is required, in degrees"));
+  EXPECT_TRUE(refused({{"latitude", 10}, {"longitude", "east"}}, "/map/georeference/longitude",
+                      "must be a number from -180 to 180, got the string \"east\""));
+  EXPECT_TRUE(refused({{"latitude", 10}, {"longitude", 0}, {"heading", 400}}, "/map/georeference/heading",
+                      "must be a number from -360 to 360, got 400"));
+  EXPECT_TRUE(
+      refused(json::array({48.1, 11.5}), "/map/georeference",
+              "must be an object {latitude, longitude, heading} in degrees, got an array of 2 items"));
+}
+
 TEST(WorldMap, UnreachableCellsNameTheRemedyForAMapInMetres) {
   json request = warehouse_request({position_robot("r1", 0.3, 0.2)});
   request.erase("options");

@@ -1,6 +1,10 @@
 // GET /v1/plans/{id}/export over real loopback HTTP: every format with its
 // media type and file name, rendered from the stored result alone, and the
 // 400, 404, 405 and 409 answers.
+#include <chrono>
+#include <ctime>
+#include <string>
+
 #include <gtest/gtest.h>
 
 #include "api/export/export.hpp"
@@ -24,6 +28,15 @@ std::string world_plan_body() {
        {{{"id", "a"}, {"position", {{"x", 1.25}, {"y", -1.75}}}, {"speed_m_per_s", 0.5}},
         {{"id", "b"}, {"position", {{"x", 4.75}, {"y", 0.75}}}, {"speed_m_per_s", 0.5}}}}};
   return body.dump();
+}
+
+// The first order's timestamp, "YYYY-MM-DDTHH:MM:SS.mmmZ", as a time.
+std::chrono::system_clock::time_point order_time(const std::string& body) {
+  const std::string stamp = json::parse(body)["orders"][0]["timestamp"];
+  std::tm utc{};
+  EXPECT_NE(::strptime(stamp.c_str(), "%Y-%m-%dT%H:%M:%S", &utc), nullptr) << stamp;
+  const int millis = std::stoi(stamp.substr(20, 3));
+  return std::chrono::system_clock::from_time_t(::timegm(&utc)) + std::chrono::milliseconds(millis);
 }
 
 void expect_problem(const httplib::Result& answer, int status, const std::string& path = "") {
@@ -83,10 +96,30 @@ TEST_F(Exports, EveryFormatComesWithItsMediaTypeAndFileName) {
     EXPECT_EQ(answer->get_header_value("Content-Disposition"),
               "attachment; filename=\"" + id + "-" + expected.format + "." + expected.extension + "\"");
     // What the route serves is the renderer's output for the stored result.
-    auto rendered = api::render_export(result, {*api::export_format_from(expected.format), std::nullopt});
+    // The orders' timestamp is the route's clock, so the renderer is given it.
+    api::ExportQuery query{*api::export_format_from(expected.format), std::nullopt};
+    if (query.format == api::ExportFormat::kVda5050) query.rendered_at = order_time(answer->body);
+    auto rendered = api::render_export(result, query);
     ASSERT_TRUE(std::holds_alternative<api::Export>(rendered));
     EXPECT_EQ(answer->body, std::get<api::Export>(rendered).body) << expected.format;
   }
+}
+
+TEST_F(Exports, Vda5050OrdersCarryTheManufacturerAskedFor) {
+  const std::string id = stored_plan(world_plan_body());
+  auto answer =
+      server_.client().Get("/v1/plans/" + id + "/export?format=vda5050&manufacturer=acme%20robotics");
+  ASSERT_TRUE(answer && answer->status == 200) << (answer ? answer->body : "");
+  for (const auto& order : json::parse(answer->body)["orders"])
+    EXPECT_EQ(order["manufacturer"], "acme robotics");
+  auto bad = server_.client().Get("/v1/plans/" + id + "/export?format=vda5050&manufacturer=a%2Fb");
+  ASSERT_TRUE(bad);
+  EXPECT_EQ(bad->status, 400);
+  EXPECT_EQ(json::parse(bad->body)["errors"][0]["path"], "/query/manufacturer");
+  auto twice =
+      server_.client().Get("/v1/plans/" + id + "/export?format=vda5050&manufacturer=a&manufacturer=b");
+  ASSERT_TRUE(twice);
+  EXPECT_EQ(twice->status, 400);
 }
 
 TEST_F(Exports, Vda5050OrdersCarryThePlanIdAndTheMapFrame) {
