@@ -71,9 +71,12 @@ Read read_georeference(const json& frame, ExportPlan& plan) {
         Angle{"heading", 360, &geo.heading_deg}}) {
     const auto value = it->find(angle.name);
     if (value == it->end() || !is_finite_number(*value) || std::abs(value->get<double>()) > angle.limit) {
-      const std::string limit = std::to_string(angle.limit);
-      return Fault{std::string("/map_frame/georeference/") + angle.name,
-                   "must be a number of degrees in [-" + limit + ", " + limit + "]"};
+      std::string message = "must be a number of degrees in [-";
+      message += std::to_string(angle.limit);
+      message += ", ";
+      message += std::to_string(angle.limit);
+      message += "]";
+      return Fault{std::string("/map_frame/georeference/") + angle.name, std::move(message)};
     }
     *angle.into = value->get<double>();
   }

@@ -262,6 +262,7 @@ TEST_F(Cli, StampsVda5050OrdersWithTheClockAndTheManufacturer) {
 TEST_F(Cli, RefusesAMalformedSourceDateEpochAndAManufacturerForOtherFormats) {
   ::setenv("SOURCE_DATE_EPOCH", "yesterday", 1);
   const Run bad_clock = gridsweep("plan --format vda5050 " + quoted(kExamples / "small.request.json"));
+  ::unsetenv("SOURCE_DATE_EPOCH");  // the tests after this one, when run in one process
   EXPECT_EQ(bad_clock.status, 2);
   EXPECT_EQ(bad_clock.err.rfind("gridsweep plan: SOURCE_DATE_EPOCH must be whole seconds since 1970", 0), 0u)
       << bad_clock.err;

@@ -11,39 +11,18 @@
 //
 // Exits 77 (a ctest skip) when geographiclib-geodesic is not installed.
 import { execFileSync } from 'node:child_process';
-import { createRequire } from 'node:module';
 import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 
-function arg(name) {
-  const at = process.argv.indexOf(name);
-  if (at < 0 || at + 1 >= process.argv.length) throw new Error(`missing ${name}`);
-  return process.argv[at + 1];
-}
+import { arg, Checks, require_or_skip } from './node_checks.mjs';
 
 const gridsweep = arg('--gridsweep');
 const modules = arg('--node-modules');
 
-let wgs84;
-try {
-  const require = createRequire(path.resolve(modules, 'package.json'));
-  wgs84 = require('geographiclib-geodesic').Geodesic.WGS84;
-} catch (error) {
-  console.log(`skip: geographiclib-geodesic is not installed under ${modules} (${error.message})`);
-  process.exit(77);
-}
-
-let passed = 0;
-let failed = 0;
-function check(ok, what) {
-  if (ok) {
-    passed += 1;
-  } else {
-    failed += 1;
-    console.log(`FAIL ${what}`);
-  }
-}
+const wgs84 = require_or_skip(modules, 'geographiclib-geodesic').Geodesic.WGS84;
+const checks = new Checks();
+const check = (ok, what) => checks.check(ok, what);
 
 // docs/exports.md: at most 0.25 m within 1 km up to 70 degrees of latitude,
 // growing with the square of the distance; plus the 1e-9 degree rounding.
@@ -102,7 +81,7 @@ for (const place of [
   { latitude: 70, longitude: -179.5, heading: -45 },
 ]) {
   const name = `${place.latitude},${place.longitude} heading ${place.heading}`;
-  const geo = export_geojson(request(place), `geo-${passed + failed}`);
+  const geo = export_geojson(request(place), `geo-${checks.passed + checks.failed}`);
   check(geo.coordinates_in === 'wgs84_lon_lat_deg', `${name}: coordinates_in ${geo.coordinates_in}`);
   const echoed = geo.map_frame.georeference ?? {};
   check(['latitude', 'longitude', 'heading'].every((key) => echoed[key] === place[key]), `${name}: map_frame.georeference`);
@@ -134,5 +113,4 @@ for (const place of [
 }
 fs.rmSync(scratch, { recursive: true, force: true });
 
-console.log(`${passed} passed, ${failed} failed`);
-process.exit(failed === 0 ? 0 : 1);
+checks.finish();

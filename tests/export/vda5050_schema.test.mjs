@@ -10,40 +10,19 @@
 //
 // Exits 77 (a ctest skip) when vda-5050-lib is not installed.
 import { execFileSync } from 'node:child_process';
-import { createRequire } from 'node:module';
 import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 
-function arg(name) {
-  const at = process.argv.indexOf(name);
-  if (at < 0 || at + 1 >= process.argv.length) throw new Error(`missing ${name}`);
-  return process.argv[at + 1];
-}
+import { arg, Checks, require_or_skip } from './node_checks.mjs';
 
 const gridsweep = arg('--gridsweep');
 const examples = arg('--examples');
 const modules = arg('--node-modules');
 
-let validateOrder;
-try {
-  const require = createRequire(path.resolve(modules, 'package.json'));
-  ({ validateOrder } = require('vda-5050-lib/common/vda-5050-validators-2.0'));
-} catch (error) {
-  console.log(`skip: vda-5050-lib is not installed under ${modules} (${error.message})`);
-  process.exit(77);
-}
-
-let passed = 0;
-let failed = 0;
-function check(ok, what) {
-  if (ok) {
-    passed += 1;
-  } else {
-    failed += 1;
-    console.log(`FAIL ${what}`);
-  }
-}
+const { validateOrder } = require_or_skip(modules, 'vda-5050-lib/common/vda-5050-validators-2.0');
+const checks = new Checks();
+const check = (ok, what) => checks.check(ok, what);
 
 function schema_fault(order) {
   if (validateOrder(order)) return '';
@@ -146,5 +125,4 @@ for (const [name, request] of generated) {
 }
 fs.rmSync(scratch, { recursive: true, force: true });
 
-console.log(`${passed} passed, ${failed} failed`);
-process.exit(failed === 0 ? 0 : 1);
+checks.finish();

@@ -400,12 +400,12 @@ TEST(WorldMap, GeoreferenceErrorsPointAtTheField) {
     return only_field_error(world_request(map, {position_robot("r1", 0.3, 0.2)}), path, message);
   };
   EXPECT_TRUE(refused({{"latitude", 86}, {"longitude", 0}}, "/map/georeference/latitude",
-                      "must be a number from -85 to 85, got 86"));
+                      "must be a number from -85.0 to 85.0, got 86"));
   EXPECT_TRUE(refused({{"latitude", 10}}, "/map/georeference/longitude", "is required, in degrees"));
   EXPECT_TRUE(refused({{"latitude", 10}, {"longitude", "east"}}, "/map/georeference/longitude",
-                      "must be a number from -180 to 180, got the string \"east\""));
+                      "must be a number from -180.0 to 180.0, got the string \"east\""));
   EXPECT_TRUE(refused({{"latitude", 10}, {"longitude", 0}, {"heading", 400}}, "/map/georeference/heading",
-                      "must be a number from -360 to 360, got 400"));
+                      "must be a number from -360.0 to 360.0, got 400"));
   EXPECT_TRUE(
       refused(json::array({48.1, 11.5}), "/map/georeference",
               "must be an object {latitude, longitude, heading} in degrees, got an array of 2 items"));
