@@ -26,6 +26,24 @@ export class PlanRequestModel {
     this.robots = [];
     this.options = { ...kDefaultOptions };
     this.world = null; // {map, frame, on_coverage_grid} for a map in metres
+    // Each robot's colour, by the robot object rather than its place in the
+    // list, so that removing one robot recolours no other. Kept out of the
+    // robots themselves so that it never reaches a request or a saved file.
+    this.colours_ = new WeakMap();
+  }
+
+  // The palette index of robot `index`: its own for as long as it lives.
+  colour_of(index) {
+    const robot = this.robots[index];
+    if (!robot) return index;
+    if (!this.colours_.has(robot)) this.colours_.set(robot, this.free_colour_());
+    return this.colours_.get(robot);
+  }
+
+  // The lowest palette index no robot holds.
+  free_colour_() {
+    const taken = new Set(this.robots.filter((robot) => this.colours_.has(robot)).map((robot) => this.colours_.get(robot)));
+    for (let colour = 0; ; ++colour) if (!taken.has(colour)) return colour;
   }
 
   static from_request(request) {
@@ -52,6 +70,7 @@ export class PlanRequestModel {
       id: robot.id ?? `r${i + 1}`,
       start: Array.isArray(robot.start) ? [robot.start[0], robot.start[1]] : [0, 0],
     }));
+    model.robots.forEach((_, i) => model.colour_of(i));
     // Options the editor has no control for (seed, timeout_ms, ...) travel
     // through unchanged, so a loaded request plans the same when sent back.
     model.options = { ...kDefaultOptions, ...(request.options || {}) };
@@ -80,6 +99,7 @@ export class PlanRequestModel {
       const { start: _cell, ...rest } = robot;
       return { ...rest, id: robot.id ?? `r${i + 1}`, position: { x: position.x, y: position.y }, start };
     });
+    model.robots.forEach((_, i) => model.colour_of(i));
     model.options = { ...kDefaultOptions, ...(request.options || {}) };
     return model;
   }
@@ -179,6 +199,7 @@ export class PlanRequestModel {
     if (!this.inside(r, c) || this.robot_at(r, c) >= 0) return -1;
     const robot = { id: this.next_robot_id() };
     this.place_(robot, r, c);
+    this.colours_.set(robot, this.free_colour_());
     this.robots.push(robot);
     return this.robots.length - 1;
   }
@@ -192,6 +213,7 @@ export class PlanRequestModel {
   }
 
   remove_robot(index) {
+    this.robots.forEach((_, i) => this.colour_of(i));
     this.robots.splice(index, 1);
   }
 

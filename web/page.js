@@ -67,7 +67,7 @@ export function show_error(error, what = 'The request was not planned') {
 export function make_swatch(index) {
   const swatch = document.createElement('span');
   swatch.className = 'swatch';
-  swatch.style.background = css_rgb(area_rgb(index));
+  swatch.style.background = css_rgb(area_rgb(state.model?.colour_of ? state.model.colour_of(index) : index));
   swatch.setAttribute('aria-hidden', 'true');
   return swatch;
 }

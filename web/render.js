@@ -40,6 +40,11 @@ export class PlanRenderer {
     this.layout();
   }
 
+  // A robot's palette index: the model's, so colours survive a removal.
+  colour_(index) {
+    return this.model_?.colour_of ? this.model_.colour_of(index) : index;
+  }
+
   set_time(step) {
     this.time_ = clamp(Math.floor(step), 0, this.last_step());
     this.draw();
@@ -134,7 +139,7 @@ export class PlanRenderer {
       little_endian ? ((255 << 24) | (blue << 16) | (green << 8) | red) >>> 0 : ((red << 24) | (green << 16) | (blue << 8) | 255) >>> 0;
     const obstacle = pack(kObstacleRgb);
     const free = pack(this.plan_ ? kUnassignedRgb : kFreeRgb);
-    const palette = (this.plan_?.robots ?? []).map((_, index) => pack(area_rgb(index)));
+    const palette = (this.plan_?.robots ?? []).map((_, index) => pack(area_rgb(this.colour_(index))));
     const assignment = this.plan_?.assignment;
     const colours = new Uint32Array(rows * cols);
     for (let r = 0; r < rows; ++r) {
@@ -192,7 +197,7 @@ export class PlanRenderer {
     ctx.lineJoin = 'round';
     ctx.lineCap = 'round';
     this.plan_.robots.forEach((robot, index) => {
-      const colour = css_rgb(path_rgb(index));
+      const colour = css_rgb(path_rgb(this.colour_(index)));
       ctx.strokeStyle = colour;
       ctx.fillStyle = colour;
       ctx.lineWidth = this.line_width_();
@@ -245,7 +250,7 @@ export class PlanRenderer {
     const radius = this.marker_radius_();
     ctx.beginPath();
     ctx.arc(x, y, radius, 0, Math.PI * 2);
-    ctx.fillStyle = css_rgb(path_rgb(index));
+    ctx.fillStyle = css_rgb(path_rgb(this.colour_(index)));
     ctx.fill();
     ctx.lineWidth = Math.max(1.5 * dpr, radius * 0.22);
     ctx.strokeStyle = this.error_robots_.has(index) ? '#d0021b' : '#ffffff';
@@ -264,7 +269,7 @@ export class PlanRenderer {
     const [x, y] = this.centre_(cell);
     const half = this.marker_radius_() * 0.8;
     ctx.fillStyle = '#ffffff';
-    ctx.strokeStyle = css_rgb(path_rgb(index));
+    ctx.strokeStyle = css_rgb(path_rgb(this.colour_(index)));
     ctx.lineWidth = Math.max(1.5 * dpr, half * 0.45);
     ctx.beginPath();
     ctx.rect(x - half, y - half, half * 2, half * 2);
@@ -310,7 +315,7 @@ export class PlanRenderer {
       ctx.lineCap = 'round';
       ctx.lineWidth = this.line_width_() * 1.3;
       this.plan_.robots.forEach((robot, index) => {
-        ctx.strokeStyle = css_rgb(path_rgb(index));
+        ctx.strokeStyle = css_rgb(path_rgb(this.colour_(index)));
         this.trace_path_(ctx, robot.path, this.time_);
       });
     }
