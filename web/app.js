@@ -75,8 +75,12 @@ function wire_controls() {
     button.addEventListener('click', () => export_plan(button.dataset.format));
   });
   el('save-button').addEventListener('click', () => download('gridsweep-request.json', state.model.to_request()));
+  // A plan is saved as GET /v1/plans/{id} answers it, request and result
+  // together, so that Load request opens it again with its plan drawn.
   el('save-plan-button').addEventListener('click', () => {
-    if (state.plan) download(`gridsweep-plan-${state.plan.id ?? 'unsaved'}.json`, state.plan.response);
+    if (!state.plan) return;
+    const record = { id: state.plan.id, status: 'done', request: state.model.to_request(), result: state.plan.response };
+    download(`gridsweep-plan-${state.plan.id ?? 'unsaved'}.json`, record);
   });
   el('time-slider').addEventListener('input', (event) => {
     stop_playback();

@@ -5,7 +5,7 @@ import { ApiError, get_export } from './api.js';
 import { PlanRequestModel, RequestError } from './model.js';
 import { MapFileError, bytes_to_base64, decode_pgm, read_map_yaml } from './world.js';
 import { el, hide_errors, set_status, show_error, state } from './page.js';
-import { set_model } from './scene.js';
+import { adopt_coverage_grid, set_model } from './scene.js';
 
 // The file a format is saved as when the server names none.
 const kExportExtensions = { vda5050: 'json', nav_path: 'json', geojson: 'geojson', csv: 'csv' };
@@ -72,10 +72,15 @@ function save_blob(filename, blob) {
 export async function load_file(file) {
   hide_errors();
   try {
-    const model = PlanRequestModel.from_request(JSON.parse(await file.text()));
+    const document_ = JSON.parse(await file.text());
+    // A file of Save plan is a plan record ({id, status, request, result});
+    // any other is a request.
+    const record = document_?.request && document_?.result ? document_ : null;
+    const model = PlanRequestModel.from_request(record ? record.request : document_);
     if (model.world) model.world.name = file.name;
     state.edits += 1;
-    set_model(model, null);
+    if (record) adopt_coverage_grid(model, record.result);
+    set_model(model, record ? { id: record.id ?? null, response: record.result } : null);
     history.replaceState(null, '', location.pathname);
     mark_other_in_select(`File ${file.name}`);
     set_status(`Loaded ${file.name}: ${model.rows}×${model.cols}, ${model.robots.length} robots.`);

@@ -516,6 +516,32 @@ test('a request saved from the page loads back into the editor', async () => {
   assert.equal(exchange.body.robots[0].id, 'loaded-robot');
 });
 
+test('a plan saved from the page loads back with its plan drawn', async () => {
+  await page.selectOption('#example-select', 'tiny-10-2.json');
+  await page.waitForFunction(() => document.getElementById('plan-canvas').dataset.rows === '10');
+  const exchange = await plan_with_click(page);
+  assert.equal(exchange.status, 200, JSON.stringify(exchange.body));
+  const [download] = await Promise.all([page.waitForEvent('download'), page.click('#save-plan-button')]);
+  const saved = JSON.parse(fs.readFileSync(await download.path(), 'utf8'));
+  assert.deepEqual(saved.request, exchange.request, 'the file holds the request as it was sent');
+  assert.deepEqual(saved.result.assignment, exchange.body.assignment, 'and the plan');
+  const file = path.join(kArtifacts, 'saved-plan.json');
+  fs.writeFileSync(file, JSON.stringify(saved));
+  // Another map first, so that what shows next comes from the file.
+  await page.selectOption('#example-select', 'aisles-16-24-3.json');
+  await page.waitForFunction(() => document.getElementById('plan-canvas').dataset.rows === '16');
+  await page.setInputFiles('#load-file', file);
+  await page.waitForFunction(() => document.getElementById('plan-canvas').dataset.rows === '10');
+  await wait_for_metric(page, 'llp', exchange.body.metrics.llp);
+  assert.equal(await page.locator('#robot-list > li').count(), exchange.request.robots.length);
+  assert.match(await page.locator('#status').textContent(), /Loaded saved-plan\.json/);
+  await check_sub_area_colours(page, exchange.body);
+  await screenshot(page, 'viewer-saved-plan-loaded.png');
+  // Planning it again sends the same request.
+  const again = await plan_with_click(page);
+  assert.deepEqual(again.request, exchange.request);
+});
+
 test('robots are placed, moved and removed on the map', async () => {
   await page.selectOption('#example-select', 'tiny-10-2.json');
   await page.waitForFunction(() => document.getElementById('plan-canvas').dataset.rows === '10');
