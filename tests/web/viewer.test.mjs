@@ -568,36 +568,6 @@ test('robots are placed, moved and removed on the map', async () => {
   assert.equal(await page.locator('#robot-list > li').count(), 2);
 });
 
-test('removing a robot keeps the others\' ids and colours', async () => {
-  await page.selectOption('#example-select', 'tiny-10-2.json');
-  await page.waitForFunction(() => document.getElementById('plan-canvas').dataset.rows === '10');
-  await page.check('input[name="tool"][value="robot"]');
-  await click_cell(page, 5, 4);
-  const robots = () =>
-    page.$$eval('#robot-list > li', (entries) =>
-      entries.map((entry) => ({ id: entry.querySelector('input[type="text"]').value, colour: entry.querySelector('.swatch').style.background })),
-    );
-  const before = await robots();
-  assert.equal(before.length, 3);
-  await page.click('#robot-list > li .remove-robot');
-  const after = await robots();
-  assert.deepEqual(after, before.slice(1), 'the robots left keep their ids and swatch colours');
-  const exchange = await plan_with_click(page);
-  assert.equal(exchange.status, 200, JSON.stringify(exchange.body));
-  // The sub-areas are drawn in the colours the list shows.
-  const cells = sample_cells(exchange.body, 2, 1);
-  for (const [index, robot] of after.entries()) {
-    const pixel = await cell_pixel(page, ...cells[index][0]);
-    assert.equal(`rgb(${pixel.join(', ')})`, robot.colour, `robot ${robot.id}'s sub-area has its colour`);
-  }
-  await screenshot(page, 'viewer-removed-robot-keeps-colour.png');
-  // A new robot takes the colour that the removed one freed.
-  await click_cell(page, 1, 1);
-  const added = await robots();
-  assert.equal(added.length, 3);
-  assert.equal(added[2].colour, before[0].colour);
-});
-
 test('the map can be edited from the keyboard', async () => {
   await page.check('input[name="tool"][value="obstacle"]');
   await page.focus('#plan-canvas');
@@ -678,6 +648,36 @@ function write_map_pair(dir) {
   );
   return { pgm_path, yaml_path, pgm_base64: pgm.toString('base64') };
 }
+
+test('removing a robot keeps the others\' ids and colours', async () => {
+  await page.selectOption('#example-select', 'tiny-10-2.json');
+  await page.waitForFunction(() => document.getElementById('plan-canvas').dataset.rows === '10');
+  await page.check('input[name="tool"][value="robot"]');
+  await click_cell(page, 5, 4);
+  const robots = () =>
+    page.$$eval('#robot-list > li', (entries) =>
+      entries.map((entry) => ({ id: entry.querySelector('input[type="text"]').value, colour: entry.querySelector('.swatch').style.background })),
+    );
+  const before = await robots();
+  assert.equal(before.length, 3);
+  await page.click('#robot-list > li .remove-robot');
+  const after = await robots();
+  assert.deepEqual(after, before.slice(1), 'the robots left keep their ids and swatch colours');
+  const exchange = await plan_with_click(page);
+  assert.equal(exchange.status, 200, JSON.stringify(exchange.body));
+  // The sub-areas are drawn in the colours the list shows.
+  const cells = sample_cells(exchange.body, 2, 1);
+  for (const [index, robot] of after.entries()) {
+    const pixel = await cell_pixel(page, ...cells[index][0]);
+    assert.equal(`rgb(${pixel.join(', ')})`, robot.colour, `robot ${robot.id}'s sub-area has its colour`);
+  }
+  await screenshot(page, 'viewer-removed-robot-keeps-colour.png');
+  // A new robot takes the colour that the removed one freed.
+  await click_cell(page, 1, 1);
+  const added = await robots();
+  assert.equal(added.length, 3);
+  assert.equal(added[2].colour, before[0].colour);
+});
 
 test('a PGM + YAML pair loads, and its plan is drawn on the coverage grid', async () => {
   const pair = write_map_pair(kArtifacts);
