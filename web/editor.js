@@ -1,6 +1,7 @@
 // Editing the map on the canvas with the pointer or the keyboard: paint
 // obstacles, place, move and remove robots, and describe the cell under
-// the cursor.
+// the cursor. Looking ("inspect") is the default tool: a tap or a click
+// then only describes the cell, so that no stray touch edits the map.
 
 import { cell_centre } from './world.js';
 import { el, renderer, set_status, state } from './page.js';
@@ -18,8 +19,12 @@ function describe_cell(cell) {
   else {
     const owner = state.plan?.response?.assignment?.[r]?.[c];
     const robots = state.plan?.response?.robots ?? model.robots;
-    if (owner !== undefined && owner >= 0) parts.push(`sub-area of robot ${robots[owner]?.id} (#${owner + 1})`);
-    else parts.push(state.plan ? 'free, not assigned' : 'free');
+    if (owner !== undefined && owner >= 0) {
+      parts.push(`sub-area of robot ${robots[owner]?.id} (#${owner + 1})`);
+      const path = state.plan?.response?.robots?.[owner]?.path ?? [];
+      const step = path.findIndex((cell) => cell[0] === r && cell[1] === c);
+      if (step >= 0) parts.push(`swept at step ${step} of ${path.length - 1}`);
+    } else parts.push(state.plan ? 'free, not assigned' : 'free');
   }
   const at = model.robot_at(r, c);
   if (at >= 0) parts.push(`start of robot ${model.robots[at].id}`);
@@ -27,7 +32,12 @@ function describe_cell(cell) {
 }
 
 function current_tool() {
-  return document.querySelector('input[name="tool"]:checked').value;
+  return document.querySelector('input[name="tool"]:checked')?.value ?? 'inspect';
+}
+
+// Only an editing tool takes the pointer (and touch gestures) from the page.
+export function show_tool() {
+  el('plan-canvas').classList.toggle('editing', current_tool() !== 'inspect');
 }
 
 // Every cell on the segment, so a fast drag leaves no gaps.
@@ -59,6 +69,7 @@ function apply_tool_at(cell, first) {
   const { model } = state;
   const [r, c] = cell;
   const tool = current_tool();
+  if (tool === 'inspect') return;
   if (tool === 'obstacle') {
     if (model.world) return;
     if (first) state.drag = { kind: 'paint', value: !model.is_obstacle(r, c), last: cell };
@@ -92,7 +103,7 @@ function apply_tool_at(cell, first) {
 }
 
 export function show_hover(cell) {
-  el('hover-info').textContent = cell ? describe_cell(cell) : 'Hover over a cell to see its coordinates and owner.';
+  el('hover-info').textContent = cell ? describe_cell(cell) : 'Hover over or tap a cell to see its coordinates and owner.';
 }
 
 export function wire_canvas() {
@@ -101,6 +112,10 @@ export function wire_canvas() {
     if (event.button !== 0) return;
     const cell = renderer.cell_at(event.clientX, event.clientY);
     if (!cell) return;
+    if (current_tool() === 'inspect') {
+      show_hover(cell);
+      return;
+    }
     canvas.setPointerCapture(event.pointerId);
     apply_tool_at(cell, true);
     show_hover(cell);
@@ -115,8 +130,12 @@ export function wire_canvas() {
   };
   canvas.addEventListener('pointerup', end_drag);
   canvas.addEventListener('pointercancel', end_drag);
-  canvas.addEventListener('pointerleave', () => show_hover(null));
+  // A finger leaves the screen after every tap: what it tapped stays told.
+  canvas.addEventListener('pointerleave', (event) => {
+    if (event.pointerType === 'mouse') show_hover(null);
+  });
   canvas.addEventListener('contextmenu', (event) => {
+    if (current_tool() === 'inspect') return;
     const cell = renderer.cell_at(event.clientX, event.clientY);
     const index = cell ? state.model.robot_at(cell[0], cell[1]) : -1;
     if (index < 0) return;
@@ -125,6 +144,8 @@ export function wire_canvas() {
     after_edit({ robots_changed: true });
   });
   canvas.addEventListener('keydown', on_canvas_key);
+  document.querySelectorAll('input[name="tool"]').forEach((input) => input.addEventListener('change', show_tool));
+  show_tool();
   canvas.addEventListener('blur', () => renderer.set_cursor(null));
 }
 
@@ -142,6 +163,7 @@ function on_canvas_key(event) {
     event.preventDefault();
     return;
   }
+  if (current_tool() === 'inspect' && event.key !== ' ' && event.key !== 'Enter') return;
   if (event.key === ' ' || event.key === 'Enter') {
     event.preventDefault();
     state.cursor = cursor;

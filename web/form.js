@@ -31,7 +31,11 @@ export function sync_world_form() {
   for (const id of ['resize-button', 'clear-button', 'rows-input', 'cols-input']) el(id).disabled = Boolean(world);
   const obstacle_tool = document.querySelector('input[name="tool"][value="obstacle"]');
   obstacle_tool.disabled = Boolean(world);
-  if (world && obstacle_tool.checked) document.querySelector('input[name="tool"][value="robot"]').checked = true;
+  if (world && obstacle_tool.checked) {
+    const inspect = document.querySelector('input[name="tool"][value="inspect"]');
+    inspect.checked = true;
+    inspect.dispatchEvent(new Event('change'));
+  }
   if (!world) return;
   const source = world.map.image ?? world.map.occupancy ?? {};
   el('cell-m-input').value = world.map.coverage_cell_m ?? source.resolution ?? '';

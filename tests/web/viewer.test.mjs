@@ -901,6 +901,62 @@ test('an unknown plan id shows the API\'s 404 over an example map', async () => 
   await viewer.close();
 });
 
+test('on a phone, looking is the default: a swipe on the map scrolls and a tap inspects, neither edits', async () => {
+  const phone_context = await browser.newContext({ viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true, deviceScaleFactor: 2 });
+  const phone = await phone_context.newPage();
+  phone.on('pageerror', (error) => console_errors.push({ url: 'phone', text: `page error: ${error.message}` }));
+  try {
+    await phone.goto(`${server.base_url}/`);
+    await phone.waitForSelector('#plan-canvas[data-rows]');
+    await phone.selectOption('#example-select', 'tiny-10-2.json');
+    await phone.waitForFunction(() => document.getElementById('plan-canvas').dataset.rows === '10');
+    assert.equal(await phone.locator('input[name="tool"]:checked').getAttribute('value'), 'inspect');
+    const exchange = await plan_with_click(phone);
+    assert.equal(exchange.status, 200, JSON.stringify(exchange.body));
+    await wait_for_metric(phone, 'llp', exchange.body.metrics.llp);
+    const saved_request = async () => {
+      const [download] = await Promise.all([phone.waitForEvent('download'), phone.click('#save-button')]);
+      return JSON.parse(fs.readFileSync(await download.path(), 'utf8'));
+    };
+    const before = await saved_request();
+    // A swipe up over the map, as a thumb scrolls the page.
+    await phone.locator('#plan-canvas').scrollIntoViewIfNeeded();
+    const scrolled_before = await phone.evaluate(() => window.scrollY);
+    const box = await phone.locator('#plan-canvas').boundingBox();
+    const x = box.x + box.width / 2;
+    const cdp = await phone_context.newCDPSession(phone);
+    // A finger moving down the map: the page scrolls up, if nothing takes it.
+    const swipe_y = [box.y + 20, box.y + box.height - 20];
+    await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: [{ x, y: swipe_y[0] }] });
+    for (let i = 1; i <= 10; ++i) {
+      const y = swipe_y[0] + ((swipe_y[1] - swipe_y[0]) * i) / 10;
+      await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: [{ x, y }] });
+    }
+    await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+    await phone.waitForTimeout(300);
+    const scrolled_after = await phone.evaluate(() => window.scrollY);
+    console.log(`phone swipe: scrollY ${scrolled_before} -> ${scrolled_after}`);
+    assert.notEqual(scrolled_after, scrolled_before, 'the swipe scrolled the page');
+    await screenshot(phone, 'viewer-phone-after-swipe.png');
+    // A tap on a cell of a sub-area tells the cell, its robot and its step.
+    await phone.locator('#plan-canvas').scrollIntoViewIfNeeded();
+    const [r, c] = sample_cells(exchange.body, 1, 1)[0][0];
+    const owner = exchange.body.assignment[r][c];
+    const tap_box = await phone.locator('#plan-canvas').boundingBox();
+    await phone.touchscreen.tap(tap_box.x + ((c + 0.5) * tap_box.width) / 10, tap_box.y + ((r + 0.5) * tap_box.height) / 10);
+    const step = exchange.body.robots[owner].path.findIndex((cell) => cell[0] === r && cell[1] === c);
+    const info = await phone.locator('#hover-info').textContent();
+    assert.match(info, new RegExp(`Row ${r}, col ${c}`));
+    assert.match(info, new RegExp(`robot ${exchange.body.robots[owner].id}`));
+    assert.match(info, new RegExp(`swept at step ${step} of `));
+    await screenshot(phone, 'viewer-phone-tap-inspects.png');
+    assert.doesNotMatch(await phone.locator('#metrics').textContent(), /Plan the map/, 'the plan is still shown');
+    assert.deepEqual(await saved_request(), before, 'neither the swipe nor the tap changed the request');
+  } finally {
+    await phone_context.close();
+  }
+});
+
 test('no console errors on any page', () => {
   const unexpected = console_errors.filter((error) => !kExpectedErrors.some(([pattern]) => pattern.test(error.text)));
   assert.deepEqual(unexpected, []);
