@@ -12,7 +12,7 @@ import { el, hide_errors, renderer, set_status, show_error, state } from './page
 import { set_time, start_playback, stop_playback } from './playback.js';
 import { plan } from './planning.js';
 import { open_stored_plan, refresh_recent } from './recent.js';
-import { after_edit } from './scene.js';
+import { after_edit, step_history } from './scene.js';
 
 function option_input(id, key, parse) {
   el(id).addEventListener('change', (event) => {
@@ -73,6 +73,18 @@ function wire_controls() {
   el('turn-time-input').addEventListener('change', (event) => set_robot_motion('turn_time_s', event.target));
   document.querySelectorAll('.export-button').forEach((button) => {
     button.addEventListener('click', () => export_plan(button.dataset.format));
+  });
+  el('undo-button').addEventListener('click', () => step_history(-1));
+  el('redo-button').addEventListener('click', () => step_history(1));
+  // Ctrl+Z and Ctrl+Shift+Z / Ctrl+Y, except while a field is being typed in
+  // (the field's own undo is meant then).
+  document.addEventListener('keydown', (event) => {
+    if (!(event.ctrlKey || event.metaKey) || event.target.closest?.('input, select, textarea')) return;
+    const key = event.key.toLowerCase();
+    if (key === 'z' || key === 'y') {
+      event.preventDefault();
+      step_history(key === 'y' || event.shiftKey ? 1 : -1);
+    }
   });
   el('save-button').addEventListener('click', () => download('gridsweep-request.json', state.model.to_request()));
   // A plan is saved as GET /v1/plans/{id} answers it, request and result

@@ -40,6 +40,32 @@ export class PlanRequestModel {
     return this.colours_.get(robot);
   }
 
+  // A copy of everything an edit can change, for undo; robots keep their
+  // colours through it.
+  snapshot() {
+    const copy = (robot) => JSON.parse(JSON.stringify(robot));
+    return {
+      rows: this.rows,
+      cols: this.cols,
+      obstacles: this.obstacles.slice(),
+      robots: this.robots.map(copy),
+      colours: this.robots.map((_, i) => this.colour_of(i)),
+      options: { ...this.options },
+      world: this.world ? { ...this.world, map: { ...this.world.map }, motion: { ...this.world.motion } } : null,
+    };
+  }
+
+  restore(snapshot) {
+    this.rows = snapshot.rows;
+    this.cols = snapshot.cols;
+    this.obstacles = snapshot.obstacles.slice();
+    this.robots = snapshot.robots.map((robot) => JSON.parse(JSON.stringify(robot)));
+    this.colours_ = new WeakMap();
+    this.robots.forEach((robot, i) => this.colours_.set(robot, snapshot.colours[i]));
+    this.options = { ...snapshot.options };
+    this.world = snapshot.world ? { ...snapshot.world, map: { ...snapshot.world.map }, motion: { ...snapshot.world.motion } } : null;
+  }
+
   // The lowest palette index no robot holds.
   free_colour_() {
     const taken = new Set(this.robots.filter((robot) => this.colours_.has(robot)).map((robot) => this.colours_.get(robot)));

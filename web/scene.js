@@ -14,6 +14,7 @@ export function set_model(model, plan) {
   stop_playback();
   state.model = model;
   state.plan = plan;
+  state.history = { entries: [model.snapshot()], at: 0 };
   state.carried_robot = -1;
   state.cursor = null;
   show_hover(null);
@@ -31,6 +32,7 @@ export function show_plan() {
   render_robot_table();
   sync_playback();
   el('save-plan-button').disabled = !state.plan;
+  sync_history_buttons();
   sync_exports();
   describe_canvas();
 }
@@ -42,8 +44,45 @@ function sync_exports() {
   el('export-hint').textContent = id ? `Downloads plan ${id} in the format named.` : 'Plan the map to export its paths.';
 }
 
+// Every edit is recorded for undo; the edits of one drag are one entry.
+function record_edit() {
+  const history = state.history;
+  if (!history) return;
+  history.entries.length = history.at + 1;
+  const same_drag = state.drag && state.drag === history.drag;
+  if (same_drag) history.entries[history.at] = state.model.snapshot();
+  else history.entries.push(state.model.snapshot());
+  history.at = history.entries.length - 1;
+  history.drag = state.drag;
+}
+
+function sync_history_buttons() {
+  const history = state.history;
+  el('undo-button').disabled = !history || history.at <= 0;
+  el('redo-button').disabled = !history || history.at >= history.entries.length - 1;
+}
+
+// Undo (step -1) and redo (+1): the map as it was, without a plan.
+export function step_history(step) {
+  const history = state.history;
+  const at = (history?.at ?? 0) + step;
+  if (!history || at < 0 || at >= history.entries.length) return;
+  history.at = at;
+  history.drag = null;
+  state.model.restore(history.entries[at]);
+  state.edits += 1;
+  state.plan = null;
+  state.carried_robot = -1;
+  stop_playback();
+  sync_form();
+  render_robot_list();
+  show_plan();
+  set_status(step < 0 ? 'Undone: plan again to see the map as it is now.' : 'Redone: plan again to see the map as it is now.');
+}
+
 // Any edit makes the drawn plan a plan of another map: drop it.
 export function after_edit({ robots_changed = false } = {}) {
+  record_edit();
   state.edits += 1;
   if (state.plan) {
     state.plan = null;

@@ -679,6 +679,45 @@ test('removing a robot keeps the others\' ids and colours', async () => {
   assert.equal(added[2].colour, before[0].colour);
 });
 
+test('undo restores a removed robot with its id and colour, and redo removes it again', async () => {
+  await page.selectOption('#example-select', 'tiny-10-2.json');
+  await page.waitForFunction(() => document.getElementById('plan-canvas').dataset.rows === '10');
+  const robots = () =>
+    page.$$eval('#robot-list > li', (entries) =>
+      entries.map((entry) => ({ id: entry.querySelector('input[type="text"]').value, colour: entry.querySelector('.swatch').style.background })),
+    );
+  assert.equal(await page.locator('#undo-button').isDisabled(), true, 'nothing to undo after loading');
+  const before = await robots();
+  await page.click('#robot-list > li .remove-robot');
+  assert.equal((await robots()).length, before.length - 1);
+  // An obstacle painted by a drag is one edit.
+  await page.check('input[name="tool"][value="obstacle"]');
+  const { rows, cols } = await canvas_size(page);
+  const box = await page.locator('#plan-canvas').boundingBox();
+  const at = (r, c) => [box.x + ((c + 0.5) * box.width) / cols, box.y + ((r + 0.5) * box.height) / rows];
+  const free_before = await cell_pixel(page, 0, 5, 0.5, 0.5);
+  await page.mouse.move(...at(0, 5));
+  await page.mouse.down();
+  await page.mouse.move(...at(0, 7), { steps: 4 });
+  await page.mouse.up();
+  assert.notDeepEqual(await cell_pixel(page, 0, 6, 0.5, 0.5), free_before, 'the drag drew a wall');
+  await page.click('#undo-button');
+  assert.deepEqual(await cell_pixel(page, 0, 6, 0.5, 0.5), free_before, 'one undo takes the whole drag back');
+  await page.click('#undo-button');
+  assert.deepEqual(await robots(), before, 'the removed robot is back with its id and colour');
+  await screenshot(page, 'viewer-undo-restores-robot.png');
+  assert.equal(await page.locator('#undo-button').isDisabled(), true);
+  await page.click('#redo-button');
+  assert.deepEqual(await robots(), before.slice(1), 'redo removes it again');
+  await page.focus('#plan-canvas');
+  await page.keyboard.press('Control+z');
+  assert.deepEqual(await robots(), before, 'Ctrl+Z undoes too');
+  const exchange = await plan_with_click(page);
+  assert.equal(exchange.status, 200, JSON.stringify(exchange.body));
+  assert.equal(exchange.request.robots.length, before.length);
+  await page.check('input[name="tool"][value="inspect"]');
+});
+
 test('a PGM + YAML pair loads, and its plan is drawn on the coverage grid', async () => {
   const pair = write_map_pair(kArtifacts);
   await page.setInputFiles('#load-map-files', [pair.yaml_path, pair.pgm_path]);
