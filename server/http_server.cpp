@@ -444,7 +444,7 @@ void HttpService::export_plan(const httplib::Request& req, httplib::Response& re
     if (!req.has_param(name)) return std::nullopt;
     return req.get_param_value(name);
   };
-  auto query = api::parse_export_query(param("format"), param("max_nodes"));
+  auto query = api::parse_export_query(param("format"), param("max_nodes"), param("manufacturer"));
   if (const auto* problem = std::get_if<api::ProblemDetails>(&query)) return reply_problem(res, *problem);
   ServiceAnswer answer = plans_.export_plan(req.matches[1], std::get<api::ExportQuery>(query));
   if (answer.problem) return reply(res, std::move(answer));

@@ -2,6 +2,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <chrono>
 #include <ctime>
 #include <nlohmann/json.hpp>
 #include <random>
@@ -410,7 +411,13 @@ ServiceAnswer PlanService::export_plan(const std::string& id, const api::ExportQ
   ServiceAnswer refusal;
   const auto row = done_plan(id, "exported", refusal);
   if (!row) return refusal;
-  auto rendered = api::render_export(json::parse(row->result), query);
+  // A stored plan's export is stamped with the time the plan was done, so it
+  // is the same bytes on every request and its ETag holds.
+  api::ExportQuery stamped = query;
+  if (!stamped.rendered_at) {
+    stamped.rendered_at = std::chrono::system_clock::time_point(std::chrono::milliseconds(row->finished_ms));
+  }
+  auto rendered = api::render_export(json::parse(row->result), stamped);
   if (const auto* problem = std::get_if<api::ProblemDetails>(&rendered)) {
     // The stored result is our own document, so this is our bug.
     const api::FieldError fault = problem->errors.empty() ? api::FieldError{} : problem->errors.front();

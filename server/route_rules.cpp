@@ -13,7 +13,7 @@ const std::vector<RouteRule>& rules() {
   static const std::vector<RouteRule> kRules{
       {"/v1/plans", {{"GET", {"limit", "cursor", "status"}}, {"POST", {}}}},
       {"/v1/plans/{id}", {{"GET", {}}, {"DELETE", {}}}},
-      {"/v1/plans/{id}/export", {{"GET", {"format", "max_nodes"}}}},
+      {"/v1/plans/{id}/export", {{"GET", {"format", "max_nodes", "manufacturer"}}}},
       {"/v1/plans/{id}/repair", {{"POST", {}}}},
       {"/healthz", {{"GET", {}}}},
       {"/readyz", {{"GET", {}}}},

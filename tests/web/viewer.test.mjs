@@ -488,6 +488,32 @@ test('a request saved from the page loads back into the editor', async () => {
   assert.equal(exchange.body.robots[0].id, 'loaded-robot');
 });
 
+test('a plan saved from the page loads back with its plan drawn', async () => {
+  await page.selectOption('#example-select', 'tiny-10-2.json');
+  await page.waitForFunction(() => document.getElementById('plan-canvas').dataset.rows === '10');
+  const exchange = await plan_with_click(page);
+  assert.equal(exchange.status, 200, JSON.stringify(exchange.body));
+  const [download] = await Promise.all([page.waitForEvent('download'), page.click('#save-plan-button')]);
+  const saved = JSON.parse(fs.readFileSync(await download.path(), 'utf8'));
+  assert.deepEqual(saved.request, exchange.request, 'the file holds the request as it was sent');
+  assert.deepEqual(saved.result.assignment, exchange.body.assignment, 'and the plan');
+  const file = path.join(kArtifacts, 'saved-plan.json');
+  fs.writeFileSync(file, JSON.stringify(saved));
+  // Another map first, so that what shows next comes from the file.
+  await page.selectOption('#example-select', 'aisles-16-24-3.json');
+  await page.waitForFunction(() => document.getElementById('plan-canvas').dataset.rows === '16');
+  await page.setInputFiles('#load-file', file);
+  await page.waitForFunction(() => document.getElementById('plan-canvas').dataset.rows === '10');
+  await wait_for_metric(page, 'llp', exchange.body.metrics.llp);
+  assert.equal(await page.locator('#robot-list > li').count(), exchange.request.robots.length);
+  assert.match(await page.locator('#status').textContent(), /Loaded saved-plan\.json/);
+  await check_sub_area_colours(page, exchange.body);
+  await screenshot(page, 'viewer-saved-plan-loaded.png');
+  // Planning it again sends the same request.
+  const again = await plan_with_click(page);
+  assert.deepEqual(again.request, exchange.request);
+});
+
 test('robots are placed, moved and removed on the map', async () => {
   await page.selectOption('#example-select', 'tiny-10-2.json');
   await page.waitForFunction(() => document.getElementById('plan-canvas').dataset.rows === '10');
@@ -594,6 +620,75 @@ function write_map_pair(dir) {
   );
   return { pgm_path, yaml_path, pgm_base64: pgm.toString('base64') };
 }
+
+test('removing a robot keeps the others\' ids and colours', async () => {
+  await page.selectOption('#example-select', 'tiny-10-2.json');
+  await page.waitForFunction(() => document.getElementById('plan-canvas').dataset.rows === '10');
+  await page.check('input[name="tool"][value="robot"]');
+  await click_cell(page, 5, 4);
+  const robots = () =>
+    page.$$eval('#robot-list > li', (entries) =>
+      entries.map((entry) => ({ id: entry.querySelector('input[type="text"]').value, colour: entry.querySelector('.swatch').style.background })),
+    );
+  const before = await robots();
+  assert.equal(before.length, 3);
+  await page.click('#robot-list > li .remove-robot');
+  const after = await robots();
+  assert.deepEqual(after, before.slice(1), 'the robots left keep their ids and swatch colours');
+  const exchange = await plan_with_click(page);
+  assert.equal(exchange.status, 200, JSON.stringify(exchange.body));
+  // The sub-areas are drawn in the colours the list shows.
+  const cells = sample_cells(exchange.body, 2, 1);
+  for (const [index, robot] of after.entries()) {
+    const pixel = await cell_pixel(page, ...cells[index][0]);
+    assert.equal(`rgb(${pixel.join(', ')})`, robot.colour, `robot ${robot.id}'s sub-area has its colour`);
+  }
+  await screenshot(page, 'viewer-removed-robot-keeps-colour.png');
+  // A new robot takes the colour that the removed one freed.
+  await click_cell(page, 1, 1);
+  const added = await robots();
+  assert.equal(added.length, 3);
+  assert.equal(added[2].colour, before[0].colour);
+});
+
+test('undo restores a removed robot with its id and colour, and redo removes it again', async () => {
+  await page.selectOption('#example-select', 'tiny-10-2.json');
+  await page.waitForFunction(() => document.getElementById('plan-canvas').dataset.rows === '10');
+  const robots = () =>
+    page.$$eval('#robot-list > li', (entries) =>
+      entries.map((entry) => ({ id: entry.querySelector('input[type="text"]').value, colour: entry.querySelector('.swatch').style.background })),
+    );
+  assert.equal(await page.locator('#undo-button').isDisabled(), true, 'nothing to undo after loading');
+  const before = await robots();
+  await page.click('#robot-list > li .remove-robot');
+  assert.equal((await robots()).length, before.length - 1);
+  // An obstacle painted by a drag is one edit.
+  await page.check('input[name="tool"][value="obstacle"]');
+  const { rows, cols } = await canvas_size(page);
+  const box = await page.locator('#plan-canvas').boundingBox();
+  const at = (r, c) => [box.x + ((c + 0.5) * box.width) / cols, box.y + ((r + 0.5) * box.height) / rows];
+  const free_before = await cell_pixel(page, 0, 5, 0.5, 0.5);
+  await page.mouse.move(...at(0, 5));
+  await page.mouse.down();
+  await page.mouse.move(...at(0, 7), { steps: 4 });
+  await page.mouse.up();
+  assert.notDeepEqual(await cell_pixel(page, 0, 6, 0.5, 0.5), free_before, 'the drag drew a wall');
+  await page.click('#undo-button');
+  assert.deepEqual(await cell_pixel(page, 0, 6, 0.5, 0.5), free_before, 'one undo takes the whole drag back');
+  await page.click('#undo-button');
+  assert.deepEqual(await robots(), before, 'the removed robot is back with its id and colour');
+  await screenshot(page, 'viewer-undo-restores-robot.png');
+  assert.equal(await page.locator('#undo-button').isDisabled(), true);
+  await page.click('#redo-button');
+  assert.deepEqual(await robots(), before.slice(1), 'redo removes it again');
+  await page.focus('#plan-canvas');
+  await page.keyboard.press('Control+z');
+  assert.deepEqual(await robots(), before, 'Ctrl+Z undoes too');
+  const exchange = await plan_with_click(page);
+  assert.equal(exchange.status, 200, JSON.stringify(exchange.body));
+  assert.equal(exchange.request.robots.length, before.length);
+  await page.check('input[name="tool"][value="inspect"]');
+});
 
 test('a PGM + YAML pair loads, and its plan is drawn on the coverage grid', async () => {
   const pair = write_map_pair(kArtifacts);
@@ -815,6 +910,62 @@ test('an unknown plan id shows the API\'s 404 over an example map', async () => 
   await viewer.waitForFunction(() => document.getElementById('robot-list').children.length > 0);
   assert.ok((await viewer.locator('#example-select').inputValue()).endsWith('.json'), 'an example is loaded');
   await viewer.close();
+});
+
+test('on a phone, looking is the default: a swipe on the map scrolls and a tap inspects, neither edits', async () => {
+  const phone_context = await browser.newContext({ viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true, deviceScaleFactor: 2 });
+  const phone = await phone_context.newPage();
+  phone.on('pageerror', (error) => console_errors.push({ url: 'phone', text: `page error: ${error.message}` }));
+  try {
+    await phone.goto(`${server.base_url}/`);
+    await phone.waitForSelector('#plan-canvas[data-rows]');
+    await phone.selectOption('#example-select', 'tiny-10-2.json');
+    await phone.waitForFunction(() => document.getElementById('plan-canvas').dataset.rows === '10');
+    assert.equal(await phone.locator('input[name="tool"]:checked').getAttribute('value'), 'inspect');
+    const exchange = await plan_with_click(phone);
+    assert.equal(exchange.status, 200, JSON.stringify(exchange.body));
+    await wait_for_metric(phone, 'llp', exchange.body.metrics.llp);
+    const saved_request = async () => {
+      const [download] = await Promise.all([phone.waitForEvent('download'), phone.click('#save-button')]);
+      return JSON.parse(fs.readFileSync(await download.path(), 'utf8'));
+    };
+    const before = await saved_request();
+    // A swipe up over the map, as a thumb scrolls the page.
+    await phone.locator('#plan-canvas').scrollIntoViewIfNeeded();
+    const scrolled_before = await phone.evaluate(() => window.scrollY);
+    const box = await phone.locator('#plan-canvas').boundingBox();
+    const x = box.x + box.width / 2;
+    const cdp = await phone_context.newCDPSession(phone);
+    // A finger moving down the map: the page scrolls up, if nothing takes it.
+    const swipe_y = [box.y + 20, box.y + box.height - 20];
+    await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: [{ x, y: swipe_y[0] }] });
+    for (let i = 1; i <= 10; ++i) {
+      const y = swipe_y[0] + ((swipe_y[1] - swipe_y[0]) * i) / 10;
+      await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: [{ x, y }] });
+    }
+    await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+    await phone.waitForTimeout(300);
+    const scrolled_after = await phone.evaluate(() => window.scrollY);
+    console.log(`phone swipe: scrollY ${scrolled_before} -> ${scrolled_after}`);
+    assert.notEqual(scrolled_after, scrolled_before, 'the swipe scrolled the page');
+    await screenshot(phone, 'viewer-phone-after-swipe.png');
+    // A tap on a cell of a sub-area tells the cell, its robot and its step.
+    await phone.locator('#plan-canvas').scrollIntoViewIfNeeded();
+    const [r, c] = sample_cells(exchange.body, 1, 1)[0][0];
+    const owner = exchange.body.assignment[r][c];
+    const tap_box = await phone.locator('#plan-canvas').boundingBox();
+    await phone.touchscreen.tap(tap_box.x + ((c + 0.5) * tap_box.width) / 10, tap_box.y + ((r + 0.5) * tap_box.height) / 10);
+    const step = exchange.body.robots[owner].path.findIndex((cell) => cell[0] === r && cell[1] === c);
+    const info = await phone.locator('#hover-info').textContent();
+    assert.match(info, new RegExp(`Row ${r}, col ${c}`));
+    assert.match(info, new RegExp(`robot ${exchange.body.robots[owner].id}`));
+    assert.match(info, new RegExp(`swept at step ${step} of `));
+    await screenshot(phone, 'viewer-phone-tap-inspects.png');
+    assert.doesNotMatch(await phone.locator('#metrics').textContent(), /Plan the map/, 'the plan is still shown');
+    assert.deepEqual(await saved_request(), before, 'neither the swipe nor the tap changed the request');
+  } finally {
+    await phone_context.close();
+  }
 });
 
 test('no console errors on any page', () => {
