@@ -405,7 +405,6 @@ bool not_modified(const httplib::Request& req, httplib::Response& res, const std
 
 }  // namespace
 
-
 void HttpService::post_repair(const httplib::Request& req, httplib::Response& res) {
   if (!is_json_media_type(req.get_header_value("Content-Type"))) {
     return reply_problem(

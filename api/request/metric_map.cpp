@@ -306,9 +306,9 @@ std::string count_text(double count) {
 ParsedMap parse_world_map(const json& map, const RequestLimits& limits, Errors& errors) {
   ParsedMap out;
   out.world = true;
-  reject_unknown_fields(map, "/map", "map",
-                        {"occupancy", "image", "coverage_cell_m", "unknown_is", "frame_id", "zones", "georeference"},
-                        errors);
+  reject_unknown_fields(
+      map, "/map", "map",
+      {"occupancy", "image", "coverage_cell_m", "unknown_is", "frame_id", "zones", "georeference"}, errors);
   const auto frame_id = read_frame_id(map, errors);
   out.georeference = read_georeference(map, errors);
   const auto unknown_is_free = read_unknown_is_free(map, errors);
