@@ -147,9 +147,15 @@ json metrics_json(const PlanRequest& request, const Plan& plan) {
   return metrics;
 }
 
-json algorithm_json(const PlanOptions& options) {
+/// The path planner that made the plan: "istc" for spanning trees (as
+/// every plan said before lanes existed, so their answers are unchanged),
+/// "lanes" for lanes.
+std::string_view path_planner_name(Pattern pattern) { return pattern == Pattern::kLanes ? "lanes" : "istc"; }
+
+json algorithm_json(const Plan& plan) {
+  const PlanOptions& options = plan.options;
   json algorithm = {{"partitioner", to_string(options.partitioner)},
-                    {"path_planner", "istc"},
+                    {"path_planner", path_planner_name(plan.pattern)},
                     {"k1", options.k1},
                     {"k2", options.k2},
                     {"supplemental_paths", options.supplemental_paths},
@@ -164,6 +170,8 @@ json algorithm_json(const PlanOptions& options) {
                          {"cc_variation", options.darp.cc_variation},
                          {"random_level", options.darp.random_level}};
   }
+  // Echoed only when asked for, as the default leaves answers as they were.
+  if (options.pattern != Pattern::kAuto) algorithm["pattern"] = to_string(options.pattern);
   return algorithm;
 }
 
@@ -173,7 +181,7 @@ nlohmann::json plan_to_json(const PlanRequest& request, const Plan& plan) {
   json response = {{"robots", robots_json(request, plan, RobotDetail::kWithPaths)},
                    {"assignment", assignment_json(request.problem.grid(), plan.partition)},
                    {"metrics", metrics_json(request, plan)},
-                   {"algorithm", algorithm_json(plan.options)}};
+                   {"algorithm", algorithm_json(plan)}};
   if (request.frame) response["map_frame"] = map_frame_json(request);
   return response;
 }
@@ -181,7 +189,7 @@ nlohmann::json plan_to_json(const PlanRequest& request, const Plan& plan) {
 nlohmann::json plan_summary(const PlanRequest& request, const Plan& plan) {
   return {{"robots", robots_json(request, plan, RobotDetail::kFiguresOnly)},
           {"metrics", metrics_json(request, plan)},
-          {"algorithm", algorithm_json(plan.options)}};
+          {"algorithm", algorithm_json(plan)}};
 }
 
 }  // namespace gridsweep::api

@@ -19,4 +19,13 @@ std::string_view to_string(UnreachablePolicy policy) {
   return "reject";
 }
 
+std::string_view to_string(Pattern pattern) {
+  switch (pattern) {
+    case Pattern::kAuto: return "auto";
+    case Pattern::kSpanningTree: return "spanning_tree";
+    case Pattern::kLanes: return "lanes";
+  }
+  return "auto";
+}
+
 }  // namespace gridsweep

@@ -7,9 +7,14 @@ namespace gridsweep {
 
 enum class PartitionerKind { kRpep, kDarp, kVoronoi };
 enum class UnreachablePolicy { kReject, kIgnore };
+/// How paths are laid out: spanning-tree coverage of each sub-area (ISTC,
+/// then the refinement), lanes (core/lanes/: long straight runs, a turn at
+/// each end), or whichever of both finishes sooner.
+enum class Pattern { kAuto, kSpanningTree, kLanes };
 
 std::string_view to_string(PartitionerKind kind);
 std::string_view to_string(UnreachablePolicy policy);
+std::string_view to_string(Pattern pattern);
 
 /// The most threads a plan may ask for: more than any machine the service
 /// runs on has cores, so a larger count is a mistake, not a wish.
@@ -49,6 +54,10 @@ struct PlanOptions {
   /// whose pieces are independent (every robot's path planned afresh). The
   /// plan is the same whatever the count.
   int threads = 1;
+  /// kAuto plans both ways and keeps the plan that finishes sooner, max over
+  /// robots of (length + turn_cost * turns) / speed; on a tie, spanning
+  /// trees; with refine false, spanning trees alone (the paper's plan).
+  Pattern pattern = Pattern::kAuto;
 };
 
 }  // namespace gridsweep

@@ -58,6 +58,9 @@ struct Plan {
   Metrics metrics;
   Timings timings;
   PlanOptions options;
+  /// The way the paths were laid out: options.pattern, or under kAuto the
+  /// one that won (never kAuto).
+  Pattern pattern = Pattern::kSpanningTree;
 };
 
 }  // namespace gridsweep

@@ -5,6 +5,7 @@
 
 #include "core/coverage/cover_only.hpp"
 #include "core/coverage/istc.hpp"
+#include "core/lanes/lanes.hpp"
 #include "core/metrics.hpp"
 #include "core/partition/balanced_voronoi.hpp"
 #include "core/partition/darp.hpp"
@@ -84,9 +85,9 @@ std::optional<Problem> without_unreachable(const Problem& problem, const std::ve
 }
 
 /// The partition, paths and refinement of a problem whose free cells are
-/// all to cover.
-Plan plan_every_free_cell(const Problem& problem, const PlanOptions& options, const Deadline& deadline,
-                          Clock::time_point t0) {
+/// all to cover, from spanning trees.
+Plan plan_spanning_tree(const Problem& problem, const PlanOptions& options, const Deadline& deadline,
+                        Clock::time_point t0) {
   Plan out;
   out.options = options;
   // A refinement that will search its compact split alone (large maps)
@@ -121,11 +122,33 @@ Plan plan_every_free_cell(const Problem& problem, const PlanOptions& options, co
   return out;
 }
 
+/// The same in lanes (core/lanes/); the partitioner and the refinement
+/// play no part.
+Plan plan_in_lanes(const Problem& problem, const PlanOptions& options, const Deadline& deadline) {
+  const auto t1 = Clock::now();
+  lanes::LanePlan planned = lanes::plan_lanes(problem, options.turn_cost, deadline);
+  Plan out;
+  out.options = options;
+  out.pattern = Pattern::kLanes;
+  out.partition = std::move(planned.partition);
+  out.paths = std::move(planned.paths);
+  out.timings.path_ms = ms_since(t1);
+  return out;
+}
+
+/// A problem whose free cells are all to cover, planned in `pattern`
+/// (kSpanningTree or kLanes).
+Plan plan_every_free_cell(const Problem& problem, const PlanOptions& options, Pattern pattern,
+                          const Deadline& deadline, Clock::time_point t0) {
+  if (pattern == Pattern::kLanes) return plan_in_lanes(problem, options, deadline);
+  return plan_spanning_tree(problem, options, deadline, t0);
+}
+
 /// A plan of the free cells of `over`, cut down to the cells to cover of
 /// `problem` (fit_to_cover), with its figures.
-Plan cut_down(const Problem& problem, const Problem& over, const PlanOptions& options,
+Plan cut_down(const Problem& problem, const Problem& over, const PlanOptions& options, Pattern pattern,
               const Deadline& deadline, Clock::time_point t0) {
-  Plan out = plan_every_free_cell(over, options, deadline, t0);
+  Plan out = plan_every_free_cell(over, options, pattern, deadline, t0);
   const auto t1 = Clock::now();
   fit_to_cover(problem, out.partition, out.paths);
   out.timings.path_ms += ms_since(t1);
@@ -146,8 +169,8 @@ bool shorter(const Plan& a, const Plan& b) {
 /// cells to cover. Neither wins everywhere; see docs/decisions/0009. The
 /// first may take half the time left; when it misses that, the second
 /// alone is kept, and when the second misses the deadline, the first.
-Plan plan_to_cover(const Problem& problem, const PlanOptions& options, const Deadline& deadline,
-                   Clock::time_point t0) {
+Plan plan_to_cover(const Problem& problem, const PlanOptions& options, Pattern pattern,
+                   const Deadline& deadline, Clock::time_point t0) {
   std::optional<Plan> joined;
   const Deadline half =
       deadline.at() == Deadline::Clock::time_point::max()
@@ -155,17 +178,50 @@ Plan plan_to_cover(const Problem& problem, const PlanOptions& options, const Dea
           : deadline.sooner(Deadline::Clock::now() + (deadline.at() - Deadline::Clock::now()) / 2);
   try {
     const Problem needed(problem.grid().with_blocked(cells_not_needed(problem)), problem.robots());
-    joined = cut_down(problem, needed, options, half, t0);
+    joined = cut_down(problem, needed, options, pattern, half, t0);
   } catch (const DeadlineExceeded&) {
     if (deadline.passed()) throw;
   }
   try {
-    Plan every = cut_down(problem, Problem(problem.grid(), problem.robots()), options, deadline, t0);
+    Plan every =
+        cut_down(problem, Problem(problem.grid(), problem.robots()), options, pattern, deadline, t0);
     if (!joined || shorter(every, *joined)) return every;
   } catch (const DeadlineExceeded&) {
     if (!joined) throw;
   }
   return std::move(*joined);
+}
+
+/// The plan of `problem` in `pattern` (kSpanningTree or kLanes), with its figures.
+Plan plan_in(const Problem& problem, const PlanOptions& options, Pattern pattern, const Deadline& deadline,
+             Clock::time_point t0) {
+  Plan out = problem.covers_every_free_cell() ? plan_every_free_cell(problem, options, pattern, deadline, t0)
+                                              : plan_to_cover(problem, options, pattern, deadline, t0);
+  compute_metrics(problem, out);
+  return out;
+}
+
+/// Under Pattern::kAuto, both plans, the one in lanes kept only when it
+/// finishes strictly sooner (so today's plan stays on a tie), and only
+/// when it is ready by the deadline. Without the refinement the plan is
+/// the paper's (options.refine false promises that), so lanes are not
+/// weighed then.
+Plan plan_auto(const Problem& problem, const PlanOptions& options, const Deadline& deadline,
+               Clock::time_point t0) {
+  Plan tree = plan_in(problem, options, Pattern::kSpanningTree, deadline, t0);
+  if (!options.refine) return tree;
+  try {
+    Plan in_lanes = plan_in(problem, options, Pattern::kLanes, deadline, t0);
+    if (lanes::finish_time(problem, in_lanes.paths, options.turn_cost) <
+        lanes::finish_time(problem, tree.paths, options.turn_cost)) {
+      in_lanes.timings.partition_ms = tree.timings.partition_ms;
+      in_lanes.timings.refine_ms = tree.timings.refine_ms;
+      return in_lanes;
+    }
+  } catch (const DeadlineExceeded&) {
+    // The plan from spanning trees is ready: the lanes are what missed.
+  }
+  return tree;
 }
 
 }  // namespace
@@ -177,9 +233,8 @@ Plan plan(const Problem& requested, const PlanOptions& options, const Deadline& 
   const std::optional<Problem> reduced = without_unreachable(requested, unreachable, options.unreachable);
   const Problem& problem = reduced ? *reduced : requested;
 
-  Plan out = problem.covers_every_free_cell() ? plan_every_free_cell(problem, options, work_until, t0)
-                                              : plan_to_cover(problem, options, work_until, t0);
-  compute_metrics(problem, out);
+  Plan out = options.pattern == Pattern::kAuto ? plan_auto(problem, options, work_until, t0)
+                                              : plan_in(problem, options, options.pattern, work_until, t0);
   out.metrics.unreachable_cells = static_cast<int>(unreachable.size());
   const std::vector<Violation> violations = validate(problem, out);
   if (!violations.empty()) {

@@ -98,6 +98,17 @@ void read_threads(const json& v, const std::string& path, const RequestLimits&, 
     out.plan.threads = static_cast<int>(*n);
 }
 
+void read_pattern(const json& v, const std::string& path, const RequestLimits&, ParsedOptions& out,
+                  Errors& errors) {
+  for (auto pattern : {Pattern::kAuto, Pattern::kSpanningTree, Pattern::kLanes}) {
+    if (v.is_string() && v.get_ref<const std::string&>() == to_string(pattern)) {
+      out.plan.pattern = pattern;
+      return;
+    }
+  }
+  errors.add(path, "must be \"auto\", \"spanning_tree\" or \"lanes\", got " + describe(v));
+}
+
 void read_max_iter(const json& v, const std::string& path, const RequestLimits&, DarpParams& out,
                    Errors& errors) {
   if (auto n = integer_in(v, 1, kMaxDarpIterations, path, "", errors)) out.max_iter = static_cast<int>(*n);
@@ -128,7 +139,7 @@ void read_darp(const json& v, const std::string& path, const RequestLimits& limi
   read_fields(v, path, "options.darp", kDarpFields, limits, out.plan.darp, errors);
 }
 
-constexpr std::array<FieldReader<ParsedOptions>, 13> kOptionFields{{
+constexpr std::array<FieldReader<ParsedOptions>, 14> kOptionFields{{
     {"partitioner", read_partitioner},
     {"k1", read_k1},
     {"k2", read_k2},
@@ -141,6 +152,7 @@ constexpr std::array<FieldReader<ParsedOptions>, 13> kOptionFields{{
     {"refine_iterations", read_refine_iterations},
     {"turn_cost", read_turn_cost},
     {"threads", read_threads},
+    {"pattern", read_pattern},
     {"darp", read_darp},
 }};
 

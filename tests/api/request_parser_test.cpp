@@ -504,7 +504,7 @@ TEST(OptionsParser, ListsTheOptionsWhenNoneIsClose) {
   EXPECT_TRUE(only_field_error(
       with_options({{"algorithm", "fast"}}), "/options/algorithm",
       "is not a field of options, which has partitioner, k1, k2, supplemental_paths, seed, "
-      "timeout_ms, unreachable, refine, time_limit_ms, refine_iterations, turn_cost, threads and darp"));
+      "timeout_ms, unreachable, refine, time_limit_ms, refine_iterations, turn_cost, threads, pattern and darp"));
 }
 
 TEST(OptionsParser, RefusesAnUnknownPartitioner) {

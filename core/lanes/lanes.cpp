@@ -1,0 +1,84 @@
+#include "core/lanes/lanes.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "core/lanes/decomposition.hpp"
+#include "core/lanes/sharing.hpp"
+#include "core/lanes/tour.hpp"
+#include "core/metrics.hpp"
+#include "core/refine/straighten.hpp"
+
+namespace gridsweep::lanes {
+
+namespace {
+
+/// Rewirings straighten may weigh, per cell of a path (as the refinement's).
+constexpr int kStraightenPerCell = 64;
+
+/// The piece lengths tried: whole lanes, and pieces of about the side and
+/// half the side of a square holding one robot's share, so that shares can
+/// be evened out finer than by whole lanes.
+std::vector<int> piece_lengths(const Problem& problem) {
+  const double share = static_cast<double>(problem.grid().free_count()) / problem.robot_count();
+  const int side = std::max(2, static_cast<int>(std::lround(std::sqrt(share))));
+  std::vector<int> out{std::numeric_limits<int>::max() / 2};
+  if (problem.robot_count() > 1) {
+    out.push_back(side);
+    out.push_back(std::max(2, side / 2));
+  }
+  return out;
+}
+
+LanePlan plan_one(const Problem& problem, const Decomposition& d, const ShareParams& share,
+                  const Deadline& deadline) {
+  const double turn_cost = share.turn_cost;
+  LanePlan out;
+  out.partition = share_lanes(problem, d, share, deadline);
+  for (int r = 0; r < problem.robot_count(); ++r) {
+    deadline.check();
+    const std::vector<int> cells = out.partition.cells_of(r);
+    CoveragePath path = lane_tour({problem.grid(), cells, problem.start_index(r), d, turn_cost});
+    refine_detail::straighten(path, static_cast<std::int64_t>(kStraightenPerCell) *
+                                        static_cast<std::int64_t>(path.cells.size()));
+    out.paths.push_back(std::move(path));
+  }
+  return out;
+}
+
+}  // namespace
+
+double finish_time(const Problem& problem, const std::vector<CoveragePath>& paths, double turn_cost) {
+  double worst = 0.0;
+  for (int r = 0; r < problem.robot_count(); ++r) {
+    const CoveragePath& path = paths[static_cast<std::size_t>(r)];
+    const double cost = static_cast<double>(path.cells.size()) + turn_cost * count_turns(path);
+    worst = std::max(worst, cost / problem.robots()[static_cast<std::size_t>(r)].speed);
+  }
+  return worst;
+}
+
+LanePlan plan_lanes(const Problem& problem, double turn_cost, const Deadline& deadline) {
+  const Grid& grid = problem.grid();
+  std::vector<bool> cells(static_cast<std::size_t>(grid.size()), false);
+  for (int i = 0; i < grid.size(); ++i) cells[static_cast<std::size_t>(i)] = grid.is_free(i);
+  LanePlan best;
+  double best_time = std::numeric_limits<double>::infinity();
+  for (const Axis axis : {Axis::kRows, Axis::kColumns}) {
+    const Decomposition d = decompose(grid, cells, axis);
+    for (const int piece_length : piece_lengths(problem)) {
+      for (const bool start_alone : {false, true}) {
+        LanePlan candidate = plan_one(problem, d, {turn_cost, piece_length, start_alone}, deadline);
+        const double time = finish_time(problem, candidate.paths, turn_cost);
+        if (time < best_time) {
+          best_time = time;
+          best = std::move(candidate);
+        }
+      }
+    }
+  }
+  return best;
+}
+
+}  // namespace gridsweep::lanes

@@ -1,0 +1,31 @@
+#pragma once
+
+#include <vector>
+
+#include "core/coverage/coverage_path.hpp"
+#include "core/deadline.hpp"
+#include "core/partition/partition.hpp"
+#include "core/problem.hpp"
+
+namespace gridsweep::lanes {
+
+/// A plan in lanes: the sub-areas and one path per robot (request order).
+struct LanePlan {
+  Partition partition;
+  std::vector<CoveragePath> paths;
+};
+
+/// Plans `problem` (every free cell to cover, all reachable) in lanes:
+/// decompose (decomposition.hpp), share (sharing.hpp), one tour a robot
+/// (tour.hpp), each path then straightened where that saves turns at the
+/// same length. Decompositions by row runs and by column runs, pieces of
+/// several lengths, with and without each start a piece alone, are each
+/// planned; the plan that finishes soonest,
+/// max over robots of (length + turn_cost * turns) / speed, is kept.
+/// Deterministic; throws DeadlineExceeded when the deadline passes.
+LanePlan plan_lanes(const Problem& problem, double turn_cost, const Deadline& deadline);
+
+/// max over robots of (length + turn_cost * turns) / speed.
+double finish_time(const Problem& problem, const std::vector<CoveragePath>& paths, double turn_cost);
+
+}  // namespace gridsweep::lanes
