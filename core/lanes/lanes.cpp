@@ -8,6 +8,7 @@
 #include "core/lanes/sharing.hpp"
 #include "core/lanes/tour.hpp"
 #include "core/metrics.hpp"
+#include "core/refine/area_path.hpp"
 #include "core/refine/straighten.hpp"
 
 namespace gridsweep::lanes {
@@ -39,12 +40,33 @@ LanePlan plan_one(const Problem& problem, const Decomposition& d, const SharePar
   for (int r = 0; r < problem.robot_count(); ++r) {
     deadline.check();
     const std::vector<int> cells = out.partition.cells_of(r);
-    CoveragePath path = lane_tour({problem.grid(), cells, problem.start_index(r), d, turn_cost});
-    refine_detail::straighten(path, static_cast<std::int64_t>(kStraightenPerCell) *
-                                        static_cast<std::int64_t>(path.cells.size()));
-    out.paths.push_back(std::move(path));
+    out.paths.push_back(lane_tour({problem.grid(), cells, problem.start_index(r), d, turn_cost}));
   }
   return out;
+}
+
+/// Each robot's path straightened (same length, fewer turns), then
+/// replaced by the refinement's best path for its sub-area (cycle merging,
+/// the rotation walk) where that finishes sooner, or as soon with fewer
+/// turns: the sub-areas stay, no robot finishes later. Done on the chosen
+/// plan only: straightening every candidate cost more than the rest.
+void improve_paths(const Problem& problem, double turn_cost, LanePlan& plan, const Deadline& deadline) {
+  for (int r = 0; r < problem.robot_count(); ++r) {
+    deadline.check();
+    CoveragePath& tour = plan.paths[static_cast<std::size_t>(r)];
+    refine_detail::straighten(tour, static_cast<std::int64_t>(kStraightenPerCell) *
+                                        static_cast<std::int64_t>(tour.cells.size()));
+    const double speed = problem.robots()[static_cast<std::size_t>(r)].speed;
+    const std::vector<int> cells = plan.partition.cells_of(r);
+    refine_detail::AreaPath other = refine_detail::plan_area_path(
+        {.grid = problem.grid(), .cells = cells, .start = problem.start_index(r), .turn_cost = turn_cost,
+         .speed = speed});
+    CoveragePath& path = plan.paths[static_cast<std::size_t>(r)];
+    if (refine_detail::better(refine_detail::cost_of(other.path, turn_cost, speed),
+                              refine_detail::cost_of(path, turn_cost, speed))) {
+      path = std::move(other.path);
+    }
+  }
 }
 
 }  // namespace
@@ -78,6 +100,7 @@ LanePlan plan_lanes(const Problem& problem, double turn_cost, const Deadline& de
       }
     }
   }
+  improve_paths(problem, turn_cost, best, deadline);
   return best;
 }
 

@@ -212,16 +212,22 @@ class Sharing {
   /// Whether the robot's share stays connected without `piece`.
   bool connected_without(int r, int piece) {
     const auto& owned = owned_[static_cast<std::size_t>(r)];
+    seen_.resize(pieces_.size(), 0);
+    ++stamp_;
     std::vector<int> stack{start_piece_[static_cast<std::size_t>(r)]};
-    std::set<int> seen{stack.front()};
+    seen_[static_cast<std::size_t>(stack.front())] = stamp_;
+    std::size_t reached = 1;
     while (!stack.empty()) {
       const int at = stack.back();
       stack.pop_back();
       for (const int n : neighbours_[static_cast<std::size_t>(at)]) {
-        if (n != piece && owns(r, n) && seen.insert(n).second) stack.push_back(n);
+        if (n == piece || !owns(r, n) || seen_[static_cast<std::size_t>(n)] == stamp_) continue;
+        seen_[static_cast<std::size_t>(n)] = stamp_;
+        ++reached;
+        stack.push_back(n);
       }
     }
-    return seen.size() + 1 == owned.size();
+    return reached + 1 == owned.size();
   }
 
   struct Candidate {
@@ -394,7 +400,11 @@ class Sharing {
   }
 
   void balance(const Deadline& deadline) {
-    const std::size_t budget = 4 * pieces_.size() + 16;
+    // A round moves one piece, or one along each link of a chain: a few
+    // dozen a robot balance the shares; the cap keeps large maps, where a
+    // chain's search passes over every piece, within seconds.
+    const auto robots = static_cast<std::size_t>(problem_.robot_count());
+    const std::size_t budget = std::min(4 * pieces_.size(), 64 * robots) + 64;
     for (std::size_t round = 0; round < budget && !deadline.passed(); ++round) {
       const int latest = latest_robot();
       if (!move_to_neighbour(latest) && !move_along_chain(latest)) return;
@@ -412,6 +422,8 @@ class Sharing {
   std::vector<int> runs_;   ///< per robot
   std::vector<std::set<int>> owned_;
   std::vector<std::set<int>> frontier_;
+  std::vector<unsigned> seen_;  ///< per piece, stamp_ where the last search went
+  unsigned stamp_ = 0;
 };
 
 }  // namespace

@@ -103,6 +103,9 @@ int heading_of(const Grid& grid, int a, int b) {
   return -1;
 }
 
+/// Sub-areas up to this many cells try several first lanes.
+constexpr std::size_t kTriedUpTo = 2048;
+
 class Tour {
  public:
   explicit Tour(const TourArea& area) : area_(area), search_(area.grid, area.cells) {
@@ -132,6 +135,8 @@ class Tour {
     done_.assign(lanes_.size(), false);
     const int nearest = search_.nearest(area_.start, [&](int c) { return is_end(c); });
     if (nearest >= 0) out.push_back(nearest);
+    // Each try is a whole tour; large sub-areas get the nearest end alone.
+    if (area_.cells.size() > kTriedUpTo) return out;
     const int region = area_.decomposition.region_of[static_cast<std::size_t>(area_.start)];
     int low = -1;
     int high = -1;

@@ -23,7 +23,8 @@ struct TourArea {
 /// swept end to end, the next one the lane whose end is nearest, reached by
 /// a shortest way inside the area that goes straight as long as it can.
 /// Several first lanes are tried (the nearest, and the outermost ones of
-/// the start's region) and the path of least length + turn_cost * turns
+/// the start's region; the nearest alone in sub-areas of over 2048 cells)
+/// and the path of least length + turn_cost * turns
 /// kept. Every cell of the area is on it; every step is to a 4-adjacent
 /// cell of the area.
 CoveragePath lane_tour(const TourArea& area);
