@@ -11,7 +11,7 @@ change against spanning_tree), and "auto" against "spanning_tree" at
 turn_cost 0 (llp, which won, the time auto adds). Then the issue's targets,
 each marked met or not. Everything else is left at its default.
 
-    bench/lanes_bench.py build/gridsweep [REQUEST.json ...] [--out FILE.md]
+    bench/lanes_bench.py build/gridsweep [REQUEST.json ...] [--shared DIR] [--out FILE.md]
 """
 import argparse
 import datetime
@@ -71,8 +71,9 @@ def main():
     parser.add_argument("binary")
     parser.add_argument("requests", nargs="*")
     parser.add_argument("--out")
+    parser.add_argument("--shared", default=SHARED, help="the shared bench folder (maps/, real/)")
     args = parser.parse_args()
-    paths = args.requests or [os.path.join(SHARED, m + ".json") for m in DEFAULT_MAPS]
+    paths = args.requests or [os.path.join(args.shared, m + ".json") for m in DEFAULT_MAPS]
     commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True, text=True,
                             cwd=HERE).stdout.strip()
     lines = [f"# Lanes against spanning trees, {datetime.date.today()}", "",

@@ -333,5 +333,39 @@ TEST(Repair, OnAMapInMetresRobotsJoinByPositionAndZonesArePolygons) {
   EXPECT_TRUE(out.response.contains("map_frame"));
 }
 
+TEST(PatternInAnswers, PathPlannerSaysLanesAndThePatternAskedForIsEchoed) {
+  json request = {{"map", {{"rows", 3}, {"cols", 10}, {"cells", json::array({"..........", "..........", ".........."})}}},
+                  {"robots", json::array({{{"id", "a"}, {"start", {0, 0}}}})},
+                  {"options", {{"pattern", "lanes"}, {"turn_cost", 2}}}};
+  const Stored lanes = planned(request);
+  EXPECT_EQ(lanes.response["algorithm"]["path_planner"], "lanes");
+  EXPECT_EQ(lanes.response["algorithm"]["pattern"], "lanes");
+  EXPECT_EQ(lanes.response["robots"][0]["turns"], 4);
+  request["options"]["pattern"] = "spanning_tree";
+  const Stored tree = planned(request);
+  EXPECT_EQ(tree.response["algorithm"]["path_planner"], "istc");
+  EXPECT_EQ(tree.response["algorithm"]["pattern"], "spanning_tree");
+  // The default says nothing of the pattern, as answers did before lanes.
+  request["options"].erase("pattern");
+  const Stored chosen = planned(request);
+  EXPECT_FALSE(chosen.response["algorithm"].contains("pattern"));
+  EXPECT_TRUE(chosen.response["algorithm"]["path_planner"] == "istc" ||
+              chosen.response["algorithm"]["path_planner"] == "lanes");
+}
+
+TEST(PatternInAnswers, ARepairKeepsThePatternOfItsPlan) {
+  json request = {{"map",
+                   {{"rows", 4},
+                    {"cols", 12},
+                    {"cells", json::array({"............", "............", "............", "............"})}}},
+                  {"robots", json::array({{{"id", "a"}, {"start", {0, 0}}}, {{"id", "b"}, {"start", {3, 11}}}})},
+                  {"options", {{"pattern", "lanes"}, {"turn_cost", 3}}}};
+  const Stored stored = planned(request);
+  const json body = {{"robots", json::array({{{"id", "a"}, {"progress", 5}}, {{"id", "b"}, {"progress", 5}}})}};
+  const Repaired out = repaired(stored, body);
+  EXPECT_EQ(out.response["algorithm"]["path_planner"], "lanes");
+  EXPECT_TRUE(testing_support::is_valid_plan(out.repair.request.problem, out.plan));
+}
+
 }  // namespace
 }  // namespace gridsweep::api::testing

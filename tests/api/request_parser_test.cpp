@@ -568,6 +568,23 @@ TEST(OptionsParser, RefusesANegativeTurnCost) {
                                "must be a number from 0.0 to 1000.0, got -0.5"));
 }
 
+TEST(OptionsParser, ReadsThePatternAndDefaultsToAuto) {
+  for (const auto& [name, pattern] : {std::pair{"auto", Pattern::kAuto}, std::pair{"lanes", Pattern::kLanes},
+                                      std::pair{"spanning_tree", Pattern::kSpanningTree}}) {
+    const ParseResult result = parse_plan_request(with_options({{"pattern", name}}), RequestLimits{});
+    ASSERT_TRUE(std::holds_alternative<PlanRequest>(result)) << name;
+    EXPECT_EQ(std::get<PlanRequest>(result).options.pattern, pattern) << name;
+  }
+  const ParseResult result = parse_plan_request(with_options(json::object()), RequestLimits{});
+  ASSERT_TRUE(std::holds_alternative<PlanRequest>(result));
+  EXPECT_EQ(std::get<PlanRequest>(result).options.pattern, Pattern::kAuto);
+}
+
+TEST(OptionsParser, RefusesAnUnknownPattern) {
+  EXPECT_TRUE(only_field_error(with_options({{"pattern", "zigzag"}}), "/options/pattern",
+                               "must be \"auto\", \"spanning_tree\" or \"lanes\", got the string \"zigzag\""));
+}
+
 TEST(OptionsParser, ThreadsDefaultToOne) {
   const ParseResult result = parse_plan_request(with_options(json::object()), RequestLimits{});
   ASSERT_TRUE(std::holds_alternative<PlanRequest>(result));
