@@ -1,6 +1,7 @@
 #include "core/planner.hpp"
 
 #include <chrono>
+#include <limits>
 #include <optional>
 
 #include "core/coverage/cover_only.hpp"
@@ -122,16 +123,22 @@ Plan plan_spanning_tree(const Problem& problem, const PlanOptions& options, cons
   return out;
 }
 
+/// Thrown when a plan in lanes cannot finish sooner than the plan it is
+/// weighed against (plan_lanes' `beat`).
+struct LanesCannotWin {};
+
 /// The same in lanes (core/lanes/); the partitioner and the refinement
-/// play no part.
-Plan plan_in_lanes(const Problem& problem, const PlanOptions& options, const Deadline& deadline) {
+/// play no part. Throws LanesCannotWin when no plan can finish before `beat`.
+Plan plan_in_lanes(const Problem& problem, const PlanOptions& options, const Deadline& deadline,
+                   double beat = std::numeric_limits<double>::infinity()) {
   const auto t1 = Clock::now();
-  lanes::LanePlan planned = lanes::plan_lanes(problem, options.turn_cost, deadline);
+  std::optional<lanes::LanePlan> planned = lanes::plan_lanes(problem, options.turn_cost, deadline, beat);
+  if (!planned) throw LanesCannotWin{};
   Plan out;
   out.options = options;
   out.pattern = Pattern::kLanes;
-  out.partition = std::move(planned.partition);
-  out.paths = std::move(planned.paths);
+  out.partition = std::move(planned->partition);
+  out.paths = std::move(planned->paths);
   out.timings.path_ms = ms_since(t1);
   return out;
 }
@@ -183,8 +190,7 @@ Plan plan_to_cover(const Problem& problem, const PlanOptions& options, Pattern p
     if (deadline.passed()) throw;
   }
   try {
-    Plan every =
-        cut_down(problem, Problem(problem.grid(), problem.robots()), options, pattern, deadline, t0);
+    Plan every = cut_down(problem, Problem(problem.grid(), problem.robots()), options, pattern, deadline, t0);
     if (!joined || shorter(every, *joined)) return every;
   } catch (const DeadlineExceeded&) {
     if (!joined) throw;
@@ -210,16 +216,25 @@ Plan plan_auto(const Problem& problem, const PlanOptions& options, const Deadlin
                Clock::time_point t0) {
   Plan tree = plan_in(problem, options, Pattern::kSpanningTree, deadline, t0);
   if (!options.refine) return tree;
+  const double tree_time = lanes::finish_time(problem, tree.paths, options.turn_cost);
   try {
-    Plan in_lanes = plan_in(problem, options, Pattern::kLanes, deadline, t0);
-    if (lanes::finish_time(problem, in_lanes.paths, options.turn_cost) <
-        lanes::finish_time(problem, tree.paths, options.turn_cost)) {
+    // With every free cell to cover, lanes whose shares alone take as long
+    // as the tree's plan are not toured (plan_lanes' `beat`); a plan cut
+    // down to fewer cells to cover may be shorter than its shares, so
+    // there every plan in lanes is made.
+    Plan in_lanes = problem.covers_every_free_cell()
+                        ? plan_in_lanes(problem, options, deadline, tree_time)
+                        : plan_in(problem, options, Pattern::kLanes, deadline, t0);
+    compute_metrics(problem, in_lanes);
+    if (lanes::finish_time(problem, in_lanes.paths, options.turn_cost) < tree_time) {
       in_lanes.timings.partition_ms = tree.timings.partition_ms;
       in_lanes.timings.refine_ms = tree.timings.refine_ms;
       return in_lanes;
     }
   } catch (const DeadlineExceeded&) {
     // The plan from spanning trees is ready: the lanes are what missed.
+  } catch (const LanesCannotWin&) {
+    // Today's plan stays.
   }
   return tree;
 }
@@ -234,7 +249,7 @@ Plan plan(const Problem& requested, const PlanOptions& options, const Deadline& 
   const Problem& problem = reduced ? *reduced : requested;
 
   Plan out = options.pattern == Pattern::kAuto ? plan_auto(problem, options, work_until, t0)
-                                              : plan_in(problem, options, options.pattern, work_until, t0);
+                                               : plan_in(problem, options, options.pattern, work_until, t0);
   out.metrics.unreachable_cells = static_cast<int>(unreachable.size());
   const std::vector<Violation> violations = validate(problem, out);
   if (!violations.empty()) {

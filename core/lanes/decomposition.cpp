@@ -17,7 +17,9 @@ struct Span {
 
 bool overlap(const Span& a, const Span& b) { return a.begin < b.end && b.begin < a.end; }
 
-Cell cell_at(Axis axis, int line, int along) { return axis == Axis::kRows ? Cell{line, along} : Cell{along, line}; }
+Cell cell_at(Axis axis, int line, int along) {
+  return axis == Axis::kRows ? Cell{line, along} : Cell{along, line};
+}
 
 /// The spans of each line, in order along it.
 std::vector<std::vector<Span>> spans_by_line(const Grid& grid, const std::vector<bool>& cells, Axis axis) {

@@ -16,13 +16,16 @@ struct Lane {
   Axis axis = Axis::kRows;
 
   Cell last() const {
-    return axis == Axis::kRows ? Cell{first.row, first.col + length - 1} : Cell{first.row + length - 1, first.col};
+    return axis == Axis::kRows ? Cell{first.row, first.col + length - 1}
+                               : Cell{first.row + length - 1, first.col};
   }
   /// The lane's index across the lanes of its axis: its row or its column.
   int across() const { return axis == Axis::kRows ? first.row : first.col; }
   /// Where along the lane a cell of it lies, 0 at `first`.
   int along(Cell c) const { return axis == Axis::kRows ? c.col - first.col : c.row - first.row; }
-  Cell at(int k) const { return axis == Axis::kRows ? Cell{first.row, first.col + k} : Cell{first.row + k, first.col}; }
+  Cell at(int k) const {
+    return axis == Axis::kRows ? Cell{first.row, first.col + k} : Cell{first.row + k, first.col};
+  }
 };
 
 /// One region of a boustrophedon decomposition: a stack of runs, each

@@ -32,11 +32,25 @@ std::vector<int> piece_lengths(const Problem& problem) {
   return out;
 }
 
-LanePlan plan_one(const Problem& problem, const Decomposition& d, const ShareParams& share,
-                  const Deadline& deadline) {
+/// The soonest any paths of these shares can finish: each robot's cells
+/// over its speed.
+double shares_time(const Problem& problem, const Partition& partition) {
+  const std::vector<int> sizes = partition.area_sizes(problem.robot_count());
+  double worst = 0.0;
+  for (int r = 0; r < problem.robot_count(); ++r) {
+    worst = std::max(
+        worst, sizes[static_cast<std::size_t>(r)] / problem.robots()[static_cast<std::size_t>(r)].speed);
+  }
+  return worst;
+}
+
+/// The variant's plan; none when its shares alone take `beat` or longer.
+std::optional<LanePlan> plan_one(const Problem& problem, const Decomposition& d, const ShareParams& share,
+                                 double beat, const Deadline& deadline) {
   const double turn_cost = share.turn_cost;
   LanePlan out;
   out.partition = share_lanes(problem, d, share, deadline);
+  if (shares_time(problem, out.partition) >= beat) return std::nullopt;
   for (int r = 0; r < problem.robot_count(); ++r) {
     deadline.check();
     const std::vector<int> cells = out.partition.cells_of(r);
@@ -54,13 +68,15 @@ void improve_paths(const Problem& problem, double turn_cost, LanePlan& plan, con
   for (int r = 0; r < problem.robot_count(); ++r) {
     deadline.check();
     CoveragePath& tour = plan.paths[static_cast<std::size_t>(r)];
-    refine_detail::straighten(tour, static_cast<std::int64_t>(kStraightenPerCell) *
-                                        static_cast<std::int64_t>(tour.cells.size()));
+    refine_detail::straighten(
+        tour, static_cast<std::int64_t>(kStraightenPerCell) * static_cast<std::int64_t>(tour.cells.size()));
     const double speed = problem.robots()[static_cast<std::size_t>(r)].speed;
     const std::vector<int> cells = plan.partition.cells_of(r);
-    refine_detail::AreaPath other = refine_detail::plan_area_path(
-        {.grid = problem.grid(), .cells = cells, .start = problem.start_index(r), .turn_cost = turn_cost,
-         .speed = speed});
+    refine_detail::AreaPath other = refine_detail::plan_area_path({.grid = problem.grid(),
+                                                                   .cells = cells,
+                                                                   .start = problem.start_index(r),
+                                                                   .turn_cost = turn_cost,
+                                                                   .speed = speed});
     CoveragePath& path = plan.paths[static_cast<std::size_t>(r)];
     if (refine_detail::better(refine_detail::cost_of(other.path, turn_cost, speed),
                               refine_detail::cost_of(path, turn_cost, speed))) {
@@ -81,18 +97,21 @@ double finish_time(const Problem& problem, const std::vector<CoveragePath>& path
   return worst;
 }
 
-LanePlan plan_lanes(const Problem& problem, double turn_cost, const Deadline& deadline) {
+std::optional<LanePlan> plan_lanes(const Problem& problem, double turn_cost, const Deadline& deadline,
+                                   double beat) {
   const Grid& grid = problem.grid();
   std::vector<bool> cells(static_cast<std::size_t>(grid.size()), false);
   for (int i = 0; i < grid.size(); ++i) cells[static_cast<std::size_t>(i)] = grid.is_free(i);
-  LanePlan best;
+  std::optional<LanePlan> best;
   double best_time = std::numeric_limits<double>::infinity();
   for (const Axis axis : {Axis::kRows, Axis::kColumns}) {
     const Decomposition d = decompose(grid, cells, axis);
     for (const int piece_length : piece_lengths(problem)) {
       for (const bool start_alone : {false, true}) {
-        LanePlan candidate = plan_one(problem, d, {turn_cost, piece_length, start_alone}, deadline);
-        const double time = finish_time(problem, candidate.paths, turn_cost);
+        std::optional<LanePlan> candidate =
+            plan_one(problem, d, {turn_cost, piece_length, start_alone}, std::min(beat, best_time), deadline);
+        if (!candidate) continue;
+        const double time = finish_time(problem, candidate->paths, turn_cost);
         if (time < best_time) {
           best_time = time;
           best = std::move(candidate);
@@ -100,7 +119,7 @@ LanePlan plan_lanes(const Problem& problem, double turn_cost, const Deadline& de
       }
     }
   }
-  improve_paths(problem, turn_cost, best, deadline);
+  if (best) improve_paths(problem, turn_cost, *best, deadline);
   return best;
 }
 

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <limits>
+#include <optional>
 #include <vector>
 
 #include "core/coverage/coverage_path.hpp"
@@ -23,7 +25,14 @@ struct LanePlan {
 /// planned; the plan that finishes soonest,
 /// max over robots of (length + turn_cost * turns) / speed, is kept.
 /// Deterministic; throws DeadlineExceeded when the deadline passes.
-LanePlan plan_lanes(const Problem& problem, double turn_cost, const Deadline& deadline);
+///
+/// `beat`: only a plan that finishes strictly sooner is of use. A variant
+/// whose shares alone take that long (a path is as long as its cells at
+/// least) gets no tours, and when no variant can beat it the answer is
+/// none. Planning in lanes beside another plan so costs little where it
+/// cannot win.
+std::optional<LanePlan> plan_lanes(const Problem& problem, double turn_cost, const Deadline& deadline,
+                                   double beat = std::numeric_limits<double>::infinity());
 
 /// max over robots of (length + turn_cost * turns) / speed.
 double finish_time(const Problem& problem, const std::vector<CoveragePath>& paths, double turn_cost);

@@ -28,7 +28,8 @@ struct Piece {
 std::vector<int> cuts_of(int length, int longest, std::vector<int> starts, bool start_alone) {
   const int count = (length + longest - 1) / longest;
   std::vector<int> cuts;
-  for (int k = 1; k < count; ++k) cuts.push_back(static_cast<int>(static_cast<long long>(length) * k / count));
+  for (int k = 1; k < count; ++k)
+    cuts.push_back(static_cast<int>(static_cast<long long>(length) * k / count));
   std::sort(starts.begin(), starts.end());
   for (std::size_t k = 0; k < starts.size(); ++k) {
     const int s = starts[k];
@@ -88,7 +89,8 @@ class Sharing {
           if (is_start[static_cast<std::size_t>(grid.index(lane.at(k)))]) starts.push_back(k);
         }
         int begin = 0;
-        for (const int end : cuts_of(lane.length, std::max(1, params_.piece_length), starts, params_.start_alone)) {
+        for (const int end :
+             cuts_of(lane.length, std::max(1, params_.piece_length), starts, params_.start_alone)) {
           const int id = static_cast<int>(pieces_.size());
           Piece piece{lane, begin, end, static_cast<int>(region), begin > 0 ? id - 1 : -1, -1};
           if (begin > 0) pieces_.back().next = id;

@@ -13,8 +13,10 @@ namespace {
 class AreaSearch {
  public:
   AreaSearch(const Grid& grid, const std::vector<int>& cells)
-      : grid_(grid), in_(static_cast<std::size_t>(grid.size()), false),
-        seen_(static_cast<std::size_t>(grid.size()), 0), distance_(static_cast<std::size_t>(grid.size()), 0) {
+      : grid_(grid),
+        in_(static_cast<std::size_t>(grid.size()), false),
+        seen_(static_cast<std::size_t>(grid.size()), 0),
+        distance_(static_cast<std::size_t>(grid.size()), 0) {
     for (const int i : cells) in_[static_cast<std::size_t>(i)] = true;
   }
 
@@ -143,7 +145,8 @@ class Tour {
     for (std::size_t l = 0; l < lanes_.size(); ++l) {
       const int r = area_.decomposition.region_of[static_cast<std::size_t>(grid.index(lanes_[l].first))];
       if (r != region) continue;
-      if (low < 0 || lanes_[l].across() < lanes_[static_cast<std::size_t>(low)].across()) low = static_cast<int>(l);
+      if (low < 0 || lanes_[l].across() < lanes_[static_cast<std::size_t>(low)].across())
+        low = static_cast<int>(l);
       if (high < 0 || lanes_[l].across() > lanes_[static_cast<std::size_t>(high)].across())
         high = static_cast<int>(l);
     }

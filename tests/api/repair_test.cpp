@@ -334,9 +334,11 @@ TEST(Repair, OnAMapInMetresRobotsJoinByPositionAndZonesArePolygons) {
 }
 
 TEST(PatternInAnswers, PathPlannerSaysLanesAndThePatternAskedForIsEchoed) {
-  json request = {{"map", {{"rows", 3}, {"cols", 10}, {"cells", json::array({"..........", "..........", ".........."})}}},
-                  {"robots", json::array({{{"id", "a"}, {"start", {0, 0}}}})},
-                  {"options", {{"pattern", "lanes"}, {"turn_cost", 2}}}};
+  json request = {
+      {"map",
+       {{"rows", 3}, {"cols", 10}, {"cells", json::array({"..........", "..........", ".........."})}}},
+      {"robots", json::array({{{"id", "a"}, {"start", {0, 0}}}})},
+      {"options", {{"pattern", "lanes"}, {"turn_cost", 2}}}};
   const Stored lanes = planned(request);
   EXPECT_EQ(lanes.response["algorithm"]["path_planner"], "lanes");
   EXPECT_EQ(lanes.response["algorithm"]["pattern"], "lanes");
@@ -354,14 +356,16 @@ TEST(PatternInAnswers, PathPlannerSaysLanesAndThePatternAskedForIsEchoed) {
 }
 
 TEST(PatternInAnswers, ARepairKeepsThePatternOfItsPlan) {
-  json request = {{"map",
-                   {{"rows", 4},
-                    {"cols", 12},
-                    {"cells", json::array({"............", "............", "............", "............"})}}},
-                  {"robots", json::array({{{"id", "a"}, {"start", {0, 0}}}, {{"id", "b"}, {"start", {3, 11}}}})},
-                  {"options", {{"pattern", "lanes"}, {"turn_cost", 3}}}};
+  json request = {
+      {"map",
+       {{"rows", 4},
+        {"cols", 12},
+        {"cells", json::array({"............", "............", "............", "............"})}}},
+      {"robots", json::array({{{"id", "a"}, {"start", {0, 0}}}, {{"id", "b"}, {"start", {3, 11}}}})},
+      {"options", {{"pattern", "lanes"}, {"turn_cost", 3}}}};
   const Stored stored = planned(request);
-  const json body = {{"robots", json::array({{{"id", "a"}, {"progress", 5}}, {{"id", "b"}, {"progress", 5}}})}};
+  const json body = {
+      {"robots", json::array({{{"id", "a"}, {"progress", 5}}, {{"id", "b"}, {"progress", 5}}})}};
   const Repaired out = repaired(stored, body);
   EXPECT_EQ(out.response["algorithm"]["path_planner"], "lanes");
   EXPECT_TRUE(testing_support::is_valid_plan(out.repair.request.problem, out.plan));

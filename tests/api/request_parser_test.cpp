@@ -501,10 +501,11 @@ TEST(OptionsParser, SuggestsTheNearestOption) {
 }
 
 TEST(OptionsParser, ListsTheOptionsWhenNoneIsClose) {
-  EXPECT_TRUE(only_field_error(
-      with_options({{"algorithm", "fast"}}), "/options/algorithm",
-      "is not a field of options, which has partitioner, k1, k2, supplemental_paths, seed, "
-      "timeout_ms, unreachable, refine, time_limit_ms, refine_iterations, turn_cost, threads, pattern and darp"));
+  EXPECT_TRUE(
+      only_field_error(with_options({{"algorithm", "fast"}}), "/options/algorithm",
+                       "is not a field of options, which has partitioner, k1, k2, supplemental_paths, seed, "
+                       "timeout_ms, unreachable, refine, time_limit_ms, refine_iterations, turn_cost, "
+                       "threads, pattern and darp"));
 }
 
 TEST(OptionsParser, RefusesAnUnknownPartitioner) {
@@ -581,8 +582,9 @@ TEST(OptionsParser, ReadsThePatternAndDefaultsToAuto) {
 }
 
 TEST(OptionsParser, RefusesAnUnknownPattern) {
-  EXPECT_TRUE(only_field_error(with_options({{"pattern", "zigzag"}}), "/options/pattern",
-                               "must be \"auto\", \"spanning_tree\" or \"lanes\", got the string \"zigzag\""));
+  EXPECT_TRUE(
+      only_field_error(with_options({{"pattern", "zigzag"}}), "/options/pattern",
+                       "must be \"auto\", \"spanning_tree\" or \"lanes\", got the string \"zigzag\""));
 }
 
 TEST(OptionsParser, ThreadsDefaultToOne) {

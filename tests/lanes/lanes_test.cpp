@@ -106,7 +106,8 @@ TEST(LanesProperties, SameInputGivesSamePlan) {
     const Plan a = plan(problem, with(Pattern::kLanes, 1.5));
     const Plan b = plan(problem, with(Pattern::kLanes, 1.5));
     ASSERT_EQ(a.partition.owner, b.partition.owner) << "map " << k;
-    for (std::size_t r = 0; r < a.paths.size(); ++r) ASSERT_EQ(a.paths[r].cells, b.paths[r].cells) << "map " << k;
+    for (std::size_t r = 0; r < a.paths.size(); ++r)
+      ASSERT_EQ(a.paths[r].cells, b.paths[r].cells) << "map " << k;
   }
 }
 
@@ -230,7 +231,8 @@ TEST(LanesCases, AutoKeepsThePlanOfThePatternItNames) {
   ASSERT_NE(chosen.pattern, Pattern::kAuto);
   const Plan alone = plan(problem, with(chosen.pattern, 3.0));
   EXPECT_EQ(chosen.partition.owner, alone.partition.owner);
-  for (std::size_t r = 0; r < chosen.paths.size(); ++r) EXPECT_EQ(chosen.paths[r].cells, alone.paths[r].cells);
+  for (std::size_t r = 0; r < chosen.paths.size(); ++r)
+    EXPECT_EQ(chosen.paths[r].cells, alone.paths[r].cells);
 }
 
 }  // namespace
