@@ -323,6 +323,7 @@ class Sharing {
   bool hand_along(const std::vector<int>& chain) {
     const double now = time_of(chain.front());
     std::vector<double> before;
+    before.reserve(chain.size());
     for (const int r : chain) before.push_back(time_of(r));
     std::vector<std::tuple<int, int, int>> done;  // piece, from, to
     bool ok = true;
