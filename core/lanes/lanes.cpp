@@ -15,15 +15,21 @@ namespace gridsweep::lanes {
 
 namespace {
 
+/// Free cells above which fewer variants are planned.
+constexpr int kLargeMap = 1 << 16;
+
 /// Rewirings straighten may weigh, per cell of a path (as the refinement's).
 constexpr int kStraightenPerCell = 64;
 
 /// The piece lengths tried: whole lanes, and pieces of about the side and
 /// half the side of a square holding one robot's share, so that shares can
-/// be evened out finer than by whole lanes.
+/// be evened out finer than by whole lanes; on large maps the side alone.
 std::vector<int> piece_lengths(const Problem& problem) {
   const double share = static_cast<double>(problem.grid().free_count()) / problem.robot_count();
   const int side = std::max(2, static_cast<int>(std::lround(std::sqrt(share))));
+  // On large maps each variant costs a second or so: pieces of the side
+  // alone, which won on blocks-512-64 (bench/results/2026-12-22-lanes.md).
+  if (problem.grid().free_count() > kLargeMap) return {side};
   std::vector<int> out{std::numeric_limits<int>::max() / 2};
   if (problem.robot_count() > 1) {
     out.push_back(side);
@@ -108,13 +114,16 @@ std::optional<LanePlan> plan_lanes(const Problem& problem, double turn_cost, con
     const Decomposition d = decompose(grid, cells, axis);
     for (const int piece_length : piece_lengths(problem)) {
       for (const bool start_alone : {false, true}) {
-        std::optional<LanePlan> candidate =
-            plan_one(problem, d, {turn_cost, piece_length, start_alone}, std::min(beat, best_time), deadline);
-        if (!candidate) continue;
-        const double time = finish_time(problem, candidate->paths, turn_cost);
-        if (time < best_time) {
-          best_time = time;
-          best = std::move(candidate);
+        for (const bool lanes_first : {true, false}) {
+          std::optional<LanePlan> candidate =
+              plan_one(problem, d, {turn_cost, piece_length, start_alone, lanes_first},
+                       std::min(beat, best_time), deadline);
+          if (!candidate) continue;
+          const double time = finish_time(problem, candidate->paths, turn_cost);
+          if (time < best_time) {
+            best_time = time;
+            best = std::move(candidate);
+          }
         }
       }
     }

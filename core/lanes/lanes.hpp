@@ -21,8 +21,9 @@ struct LanePlan {
 /// decompose (decomposition.hpp), share (sharing.hpp), one tour a robot
 /// (tour.hpp), each path then straightened where that saves turns at the
 /// same length. Decompositions by row runs and by column runs, pieces of
-/// several lengths, with and without each start a piece alone, are each
-/// planned; the plan that finishes soonest,
+/// several lengths (one on maps over 2^16 free cells), with and without
+/// each start a piece alone, shares grown along their lanes first or
+/// round their starts, are each planned; the plan that finishes soonest,
 /// max over robots of (length + turn_cost * turns) / speed, is kept.
 /// Deterministic; throws DeadlineExceeded when the deadline passes.
 ///

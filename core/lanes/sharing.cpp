@@ -156,7 +156,8 @@ class Sharing {
   }
 
   /// Lower is better: pieces on the robot's own lanes, then beside them in
-  /// the same region, then any; nearer its start; then by index.
+  /// the same region (both alike unless params_.lanes_first), then any;
+  /// nearer its start; then by index.
   std::tuple<int, int, int> rank(int r, int piece) const {
     const Piece& p = pieces_[static_cast<std::size_t>(piece)];
     int tier = 2;
@@ -168,6 +169,8 @@ class Sharing {
         if (owns(r, n) && q.region == p.region && std::abs(q.lane.across() - p.lane.across()) == 1) tier = 1;
       }
     }
+    // Growing round the start instead: pieces on or beside its lanes alike.
+    if (!params_.lanes_first && tier == 1) tier = 0;
     const Cell start = problem_.robots()[static_cast<std::size_t>(r)].start;
     const Cell m = p.middle();
     return {tier, std::abs(m.row - start.row) + std::abs(m.col - start.col), piece};

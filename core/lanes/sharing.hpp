@@ -18,6 +18,10 @@ struct ShareParams {
   /// A start is a piece of its own, so that the rest of its lane may go to
   /// another robot (a start on a share's edge no longer pins the lane).
   bool start_alone = false;
+  /// A share grows along its own lanes before it takes lanes beside them
+  /// (bands); false: both alike, nearest the start first (rounder shares,
+  /// which pin their neighbours less).
+  bool lanes_first = true;
 };
 
 /// Shares the lanes of `decomposition` (every free cell of `problem`, all
