@@ -203,6 +203,16 @@ TEST(LanesCases, OneRobotOnAnOpenMapTurnsOnlyAtLaneEnds) {
   EXPECT_LE(result.metrics.llp, 16 * 24 + 16 + 24);
 }
 
+TEST(LanesCases, AFasterRobotGetsTheLargerShare) {
+  const Grid grid = Grid::from_ascii(std::vector<std::string>(8, std::string(20, '.')));
+  const Problem problem(grid, {{"slow", {0, 0}, 1.0}, {"fast", {7, 19}, 2.0}});
+  const Plan result = plan(problem, with(Pattern::kLanes, 1.0));
+  ASSERT_TRUE(is_valid_plan(problem, result));
+  EXPECT_GT(result.robots[1].area_cells, result.robots[0].area_cells);
+  // Balanced by time: within half again of the even split (160 cells at 3 cells a unit of time together).
+  EXPECT_LE(lanes::finish_time(problem, result.paths, 1.0), 160.0 / 3.0 * 1.5);
+}
+
 TEST(LanesCases, AutoAtTurnCostZeroKeepsTodaysPlanOnATie) {
   const Problem problem = drawn_problem(R"(
 0.........
