@@ -501,10 +501,11 @@ TEST(OptionsParser, SuggestsTheNearestOption) {
 }
 
 TEST(OptionsParser, ListsTheOptionsWhenNoneIsClose) {
-  EXPECT_TRUE(only_field_error(
-      with_options({{"algorithm", "fast"}}), "/options/algorithm",
-      "is not a field of options, which has partitioner, k1, k2, supplemental_paths, seed, "
-      "timeout_ms, unreachable, refine, time_limit_ms, refine_iterations, turn_cost, threads and darp"));
+  EXPECT_TRUE(
+      only_field_error(with_options({{"algorithm", "fast"}}), "/options/algorithm",
+                       "is not a field of options, which has partitioner, k1, k2, supplemental_paths, seed, "
+                       "timeout_ms, unreachable, refine, time_limit_ms, refine_iterations, turn_cost, "
+                       "threads, pattern and darp"));
 }
 
 TEST(OptionsParser, RefusesAnUnknownPartitioner) {
@@ -566,6 +567,24 @@ TEST(OptionsParser, RefusesRefineIterationsOutOfRange) {
 TEST(OptionsParser, RefusesANegativeTurnCost) {
   EXPECT_TRUE(only_field_error(with_options({{"turn_cost", -0.5}}), "/options/turn_cost",
                                "must be a number from 0.0 to 1000.0, got -0.5"));
+}
+
+TEST(OptionsParser, ReadsThePatternAndDefaultsToAuto) {
+  for (const auto& [name, pattern] : {std::pair{"auto", Pattern::kAuto}, std::pair{"lanes", Pattern::kLanes},
+                                      std::pair{"spanning_tree", Pattern::kSpanningTree}}) {
+    const ParseResult result = parse_plan_request(with_options({{"pattern", name}}), RequestLimits{});
+    ASSERT_TRUE(std::holds_alternative<PlanRequest>(result)) << name;
+    EXPECT_EQ(std::get<PlanRequest>(result).options.pattern, pattern) << name;
+  }
+  const ParseResult result = parse_plan_request(with_options(json::object()), RequestLimits{});
+  ASSERT_TRUE(std::holds_alternative<PlanRequest>(result));
+  EXPECT_EQ(std::get<PlanRequest>(result).options.pattern, Pattern::kAuto);
+}
+
+TEST(OptionsParser, RefusesAnUnknownPattern) {
+  EXPECT_TRUE(
+      only_field_error(with_options({{"pattern", "zigzag"}}), "/options/pattern",
+                       "must be \"auto\", \"spanning_tree\" or \"lanes\", got the string \"zigzag\""));
 }
 
 TEST(OptionsParser, ThreadsDefaultToOne) {
