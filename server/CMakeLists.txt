@@ -1,5 +1,5 @@
 # HTTP service, worker pool, job store and the `gridsweep` binary. Every
-# server/*.cpp except main.cpp goes into gridsweep_server, so that tests can
+# server/*.cpp and server/store/*.cpp except main.cpp goes into gridsweep_server, so that tests can
 # link the same code the binary runs.
 # Debian ships cpp-httplib as a compiled library with a pkg-config file only.
 find_package(PkgConfig REQUIRED)
@@ -8,7 +8,7 @@ find_package(spdlog REQUIRED)
 find_package(SQLite3 REQUIRED)
 find_package(Threads REQUIRED)
 
-file(GLOB server_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+file(GLOB server_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/store/*.cpp)
 list(REMOVE_ITEM server_sources ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 if(server_sources)
   add_library(gridsweep_server STATIC ${server_sources})

@@ -5,7 +5,7 @@
 #include <variant>
 
 #include "api/error.hpp"
-#include "server/plan_store.hpp"
+#include "server/store/plan_store.hpp"
 
 namespace gridsweep::server {
 

@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 
 #include <ctime>
+#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <random>
 
@@ -11,6 +12,7 @@
 #include "api/stored_document.hpp"
 #include "core/deadline.hpp"
 #include "server/list_query.hpp"
+#include "server/store/sqlite_store.hpp"
 
 namespace gridsweep::server {
 
@@ -112,7 +114,8 @@ PlanService::~PlanService() {
 }
 
 void PlanService::start() {
-  store_ = std::make_unique<PlanStore>(config_.data_dir);
+  store_ =
+      std::make_unique<SqliteStore>((std::filesystem::path(config_.data_dir) / "plans.sqlite3").string());
   store_->prune(config_.retention_count, now_epoch_ms() - std::int64_t{config_.retention_days} * 86'400'000);
   store_->requeue_running();
   int recovered = 0;

@@ -19,7 +19,7 @@
 #include "api/run_request.hpp"
 #include "server/config.hpp"
 #include "server/metrics.hpp"
-#include "server/plan_store.hpp"
+#include "server/store/plan_store.hpp"
 #include "server/worker_pool.hpp"
 
 namespace gridsweep::server {

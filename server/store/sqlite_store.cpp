@@ -1,7 +1,8 @@
-#include "server/plan_store.hpp"
+#include "server/store/sqlite_store.hpp"
 
 #include <sqlite3.h>
 
+#include <chrono>
 #include <filesystem>
 #include <stdexcept>
 
@@ -47,11 +48,9 @@ class Statement {
   sqlite3_stmt* stmt_ = nullptr;
 };
 
-PlanStatus status_from(const std::string& text) {
-  if (text == "running") return PlanStatus::kRunning;
-  if (text == "done") return PlanStatus::kDone;
-  if (text == "failed") return PlanStatus::kFailed;
-  return PlanStatus::kQueued;
+std::int64_t epoch_ms() {
+  using namespace std::chrono;
+  return duration_cast<milliseconds>(system_clock::now().time_since_epoch()).count();
 }
 
 StoredPlan read_row(const Statement& row, bool with_documents) {
@@ -72,6 +71,13 @@ StoredPlan read_row(const Statement& row, bool with_documents) {
 
 }  // namespace
 
+PlanStatus status_from(std::string_view text) {
+  if (text == "running") return PlanStatus::kRunning;
+  if (text == "done") return PlanStatus::kDone;
+  if (text == "failed") return PlanStatus::kFailed;
+  return PlanStatus::kQueued;
+}
+
 std::string_view to_string(PlanStatus status) {
   switch (status) {
     case PlanStatus::kQueued: return "queued";
@@ -82,9 +88,9 @@ std::string_view to_string(PlanStatus status) {
   return "queued";
 }
 
-PlanStore::PlanStore(const std::string& data_dir) {
-  std::filesystem::create_directories(data_dir);
-  const std::string path = (std::filesystem::path(data_dir) / "plans.sqlite3").string();
+SqliteStore::SqliteStore(const std::string& path) : path_(path) {
+  const auto folder = std::filesystem::path(path).parent_path();
+  if (!folder.empty()) std::filesystem::create_directories(folder);
   if (sqlite3_open_v2(path.c_str(), &db_, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_FULLMUTEX,
                       nullptr) != SQLITE_OK) {
     std::string message = db_ != nullptr ? sqlite3_errmsg(db_) : "out of memory";
@@ -103,20 +109,30 @@ PlanStore::PlanStore(const std::string& data_dir) {
   exec(
       "CREATE TABLE IF NOT EXISTS idempotency_keys ("
       " key TEXT PRIMARY KEY, plan_id TEXT NOT NULL, created_ms INTEGER NOT NULL)");
-  add_repair_column();
+  // Stores made before repairs or leases existed lack these columns;
+  // adding them keeps the rows.
+  add_column("repair_of", "TEXT NOT NULL DEFAULT ''");
+  add_column("lease_owner", "TEXT NOT NULL DEFAULT ''");
+  add_column("lease_until_ms", "INTEGER NOT NULL DEFAULT 0");
+  add_column("lease_token", "INTEGER NOT NULL DEFAULT 0");
   exec("CREATE INDEX IF NOT EXISTS plans_by_original ON plans (repair_of)");
 }
 
-// Stores made before repairs existed lack the column; adding it keeps them.
-void PlanStore::add_repair_column() {
-  Statement columns(db_, "SELECT 1 FROM pragma_table_info('plans') WHERE name = 'repair_of'");
+void SqliteStore::add_column(const char* name, const char* definition) {
+  Statement columns(db_, "SELECT 1 FROM pragma_table_info('plans') WHERE name = ?1");
+  columns.bind(1, std::string(name));
   if (columns.step()) return;
-  exec("ALTER TABLE plans ADD COLUMN repair_of TEXT NOT NULL DEFAULT ''");
+  exec(("ALTER TABLE plans ADD COLUMN " + std::string(name) + " " + definition).c_str());
 }
 
-PlanStore::~PlanStore() { sqlite3_close(db_); }
+SqliteStore::~SqliteStore() { sqlite3_close(db_); }
 
-void PlanStore::exec(const char* sql) {
+void SqliteStore::ping() {
+  std::lock_guard lock(mutex_);
+  exec("SELECT 1");
+}
+
+void SqliteStore::exec(const char* sql) {
   char* message = nullptr;
   if (sqlite3_exec(db_, sql, nullptr, nullptr, &message) != SQLITE_OK) {
     std::string text = message != nullptr ? message : "unknown error";
@@ -125,7 +141,7 @@ void PlanStore::exec(const char* sql) {
   }
 }
 
-void PlanStore::insert(const StoredPlan& plan) {
+void SqliteStore::insert(const StoredPlan& plan) {
   std::lock_guard lock(mutex_);
   Statement stmt(db_,
                  "INSERT INTO plans (id, status, submitted_ms, finished_ms, error, summary, request, result,"
@@ -140,14 +156,14 @@ void PlanStore::insert(const StoredPlan& plan) {
   stmt.step();
 }
 
-bool PlanStore::mark_running(const std::string& id) {
+bool SqliteStore::mark_running(const std::string& id) {
   std::lock_guard lock(mutex_);
   Statement stmt(db_, "UPDATE plans SET status = 'running' WHERE id = ?1 AND status = 'queued'");
   stmt.bind(1, id).step();
   return stmt.changes() > 0;
 }
 
-bool PlanStore::finish(const StoredPlan& plan) {
+bool SqliteStore::finish(const StoredPlan& plan) {
   std::lock_guard lock(mutex_);
   Statement stmt(db_,
                  "UPDATE plans SET status = ?2, finished_ms = ?3, error = ?4, summary = ?5, result = ?6"
@@ -157,7 +173,7 @@ bool PlanStore::finish(const StoredPlan& plan) {
   return stmt.changes() > 0;
 }
 
-std::optional<StoredPlan> PlanStore::find(const std::string& id) {
+std::optional<StoredPlan> SqliteStore::find(const std::string& id) {
   std::lock_guard lock(mutex_);
   Statement stmt(db_,
                  "SELECT id, status, submitted_ms, finished_ms, error, summary, request, result, repair_of"
@@ -167,7 +183,7 @@ std::optional<StoredPlan> PlanStore::find(const std::string& id) {
   return read_row(stmt, true);
 }
 
-PlanPage PlanStore::page(const PlanFilter& filter) {
+PlanPage SqliteStore::page(const PlanFilter& filter) {
   std::lock_guard lock(mutex_);
   // One plan more than the page holds tells whether another page follows.
   Statement stmt(db_,
@@ -192,14 +208,14 @@ PlanPage PlanStore::page(const PlanFilter& filter) {
   return page;
 }
 
-bool PlanStore::remove(const std::string& id) {
+bool SqliteStore::remove(const std::string& id) {
   std::lock_guard lock(mutex_);
   Statement stmt(db_, "DELETE FROM plans WHERE id = ?1");
   stmt.bind(1, id).step();
   return stmt.changes() > 0;
 }
 
-std::vector<std::string> PlanStore::repairs_of(const std::string& id) {
+std::vector<std::string> SqliteStore::repairs_of(const std::string& id) {
   std::lock_guard lock(mutex_);
   Statement stmt(db_, "SELECT id FROM plans WHERE repair_of = ?1 ORDER BY submitted_ms, rowid");
   stmt.bind(1, id);
@@ -208,12 +224,12 @@ std::vector<std::string> PlanStore::repairs_of(const std::string& id) {
   return ids;
 }
 
-void PlanStore::requeue_running() {
+void SqliteStore::requeue_running() {
   std::lock_guard lock(mutex_);
   exec("UPDATE plans SET status = 'queued' WHERE status = 'running'");
 }
 
-std::vector<StoredPlan> PlanStore::unfinished() {
+std::vector<StoredPlan> SqliteStore::unfinished() {
   std::lock_guard lock(mutex_);
   Statement stmt(db_,
                  "SELECT id, status, submitted_ms, finished_ms, error, summary, request, result, repair_of"
@@ -223,7 +239,7 @@ std::vector<StoredPlan> PlanStore::unfinished() {
   return plans;
 }
 
-int PlanStore::prune(int max_count, std::int64_t oldest_ms) {
+int SqliteStore::prune(int max_count, std::int64_t oldest_ms) {
   std::lock_guard lock(mutex_);
   Statement by_age(db_, "DELETE FROM plans WHERE status IN ('done', 'failed') AND submitted_ms < ?1");
   by_age.bind(1, oldest_ms).step();
@@ -235,14 +251,72 @@ int PlanStore::prune(int max_count, std::int64_t oldest_ms) {
   return removed + by_count.changes();
 }
 
-void PlanStore::remember_key(const std::string& key, const std::string& plan_id, std::int64_t at_ms) {
+std::optional<ClaimedPlan> SqliteStore::claim(const std::string& owner, std::int64_t lease_ms) {
+  std::lock_guard lock(mutex_);
+  const std::int64_t now = epoch_ms();
+  // One statement, so no other connection can claim the same row between
+  // the choice and the update.
+  Statement stmt(db_,
+                 "UPDATE plans SET status = 'running', lease_owner = ?1, lease_until_ms = ?2 + ?3,"
+                 " lease_token = lease_token + 1 WHERE rowid = (SELECT rowid FROM plans"
+                 " WHERE status = 'queued' OR (status = 'running' AND lease_until_ms < ?2)"
+                 " ORDER BY submitted_ms, rowid LIMIT 1)"
+                 " RETURNING id, status, submitted_ms, finished_ms, error, summary, request, result,"
+                 " repair_of, lease_token");
+  stmt.bind(1, owner).bind(2, now).bind(3, lease_ms);
+  if (!stmt.step()) return std::nullopt;
+  ClaimedPlan claimed{read_row(stmt, true), stmt.integer(9)};
+  while (stmt.step()) {
+  }
+  return claimed;
+}
+
+bool SqliteStore::renew(const std::string& id, std::int64_t token, std::int64_t lease_ms) {
+  std::lock_guard lock(mutex_);
+  Statement stmt(
+      db_, "UPDATE plans SET lease_until_ms = ?3 WHERE id = ?1 AND lease_token = ?2 AND status = 'running'");
+  stmt.bind(1, id).bind(2, token).bind(3, epoch_ms() + lease_ms).step();
+  return stmt.changes() > 0;
+}
+
+bool SqliteStore::finish_claimed(const StoredPlan& plan, std::int64_t token) {
+  std::lock_guard lock(mutex_);
+  Statement stmt(
+      db_,
+      "UPDATE plans SET status = ?2, finished_ms = ?3, error = ?4, summary = ?5, result = ?6,"
+      " lease_owner = '', lease_until_ms = 0 WHERE id = ?1 AND lease_token = ?7 AND status = 'running'");
+  stmt.bind(1, plan.id).bind(2, std::string(to_string(plan.status))).bind(3, plan.finished_ms);
+  stmt.bind(4, plan.error).bind(5, plan.summary).bind(6, plan.result).bind(7, token).step();
+  return stmt.changes() > 0;
+}
+
+bool SqliteStore::release(const std::string& id, std::int64_t token) {
+  std::lock_guard lock(mutex_);
+  Statement stmt(db_,
+                 "UPDATE plans SET status = 'queued', lease_owner = '', lease_until_ms = 0"
+                 " WHERE id = ?1 AND lease_token = ?2 AND status = 'running'");
+  stmt.bind(1, id).bind(2, token).step();
+  return stmt.changes() > 0;
+}
+
+int SqliteStore::queue_depth() {
+  std::lock_guard lock(mutex_);
+  Statement stmt(db_,
+                 "SELECT count(*) FROM plans WHERE status = 'queued'"
+                 " OR (status = 'running' AND lease_until_ms < ?1)");
+  stmt.bind(1, epoch_ms());
+  stmt.step();
+  return static_cast<int>(stmt.integer(0));
+}
+
+void SqliteStore::remember_key(const std::string& key, const std::string& plan_id, std::int64_t at_ms) {
   std::lock_guard lock(mutex_);
   Statement stmt(db_,
                  "INSERT OR REPLACE INTO idempotency_keys (key, plan_id, created_ms) VALUES (?1, ?2, ?3)");
   stmt.bind(1, key).bind(2, plan_id).bind(3, at_ms).step();
 }
 
-std::optional<std::string> PlanStore::plan_of_key(const std::string& key, std::int64_t since_ms) {
+std::optional<std::string> SqliteStore::plan_of_key(const std::string& key, std::int64_t since_ms) {
   std::lock_guard lock(mutex_);
   Statement stmt(db_, "SELECT plan_id FROM idempotency_keys WHERE key = ?1 AND created_ms >= ?2");
   stmt.bind(1, key).bind(2, since_ms);
@@ -250,13 +324,13 @@ std::optional<std::string> PlanStore::plan_of_key(const std::string& key, std::i
   return stmt.text(0);
 }
 
-void PlanStore::forget_key(const std::string& key) {
+void SqliteStore::forget_key(const std::string& key) {
   std::lock_guard lock(mutex_);
   Statement stmt(db_, "DELETE FROM idempotency_keys WHERE key = ?1");
   stmt.bind(1, key).step();
 }
 
-void PlanStore::forget_keys_before(std::int64_t oldest_ms) {
+void SqliteStore::forget_keys_before(std::int64_t oldest_ms) {
   std::lock_guard lock(mutex_);
   Statement stmt(db_, "DELETE FROM idempotency_keys WHERE created_ms < ?1");
   stmt.bind(1, oldest_ms).step();
