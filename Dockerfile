@@ -14,7 +14,7 @@ RUN --mount=type=cache,target=/var/cache/apt,sharing=locked \
  && apt-get update \
  && apt-get install -y --no-install-recommends \
       g++ make cmake ccache pkg-config \
-      libcpp-httplib-dev nlohmann-json3-dev libeigen3-dev libspdlog-dev libfmt-dev libsqlite3-dev \
+      libcpp-httplib-dev nlohmann-json3-dev libeigen3-dev libspdlog-dev libfmt-dev libsqlite3-dev libpq-dev \
       libgtest-dev libgmock-dev
 # --build-arg UNIT_TESTS=0 skips the unit tests for a quicker image.
 ARG UNIT_TESTS=1

@@ -13,10 +13,13 @@ export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$PWD}" CCACHE_NOHASHDIR="${CCACHE_NOHAS
 # Debian packages: the compiler and libraries, the quality tools (clang's
 # libFuzzer and sanitizer runtimes live in libclang-rt-14-dev), Chromium for
 # the browser tests, wrk for load runs, buildah and debootstrap for the
-# container test, python3 for the bench's turn bound and its test.
+# container test, python3 for the bench's turn bound and its test; libpq-dev
+# for the PostgreSQL plan store and postgresql for its tests (ctest -L
+# postgres starts its own server with initdb and pg_ctl).
 packages=(
   build-essential cmake ccache pkg-config git ca-certificates curl python3
-  libcpp-httplib-dev nlohmann-json3-dev libeigen3-dev libspdlog-dev libfmt-dev libsqlite3-dev
+  libcpp-httplib-dev nlohmann-json3-dev libeigen3-dev libspdlog-dev libfmt-dev libsqlite3-dev libpq-dev
+  postgresql
   libgtest-dev libgmock-dev libbenchmark-dev
   clang clang-format clang-tidy libclang-rt-14-dev
   chromium wrk buildah debootstrap

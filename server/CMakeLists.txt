@@ -4,6 +4,8 @@
 # Debian ships cpp-httplib as a compiled library with a pkg-config file only.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(httplib REQUIRED IMPORTED_TARGET cpp-httplib)
+# libpq, PostgreSQL's own C client (libpq-dev): the shared plan store.
+pkg_check_modules(libpq REQUIRED IMPORTED_TARGET libpq)
 find_package(spdlog REQUIRED)
 find_package(SQLite3 REQUIRED)
 find_package(Threads REQUIRED)
@@ -14,7 +16,7 @@ if(server_sources)
   add_library(gridsweep_server STATIC ${server_sources})
   target_link_libraries(gridsweep_server
     PUBLIC gridsweep_api PkgConfig::httplib spdlog::spdlog SQLite::SQLite3 Threads::Threads
-    PRIVATE gridsweep_warnings)
+    PRIVATE PkgConfig::libpq gridsweep_warnings)
   target_compile_definitions(gridsweep_server PUBLIC
     GRIDSWEEP_VERSION="${PROJECT_VERSION}"
     GRIDSWEEP_SOURCE_WEB_DIR="${PROJECT_SOURCE_DIR}/web")

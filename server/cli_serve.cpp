@@ -41,9 +41,9 @@ int serve(const ServerConfig& config, const sigset_t& stop_signals) {
     return 1;
   }
   spdlog::info(
-      "gridsweep {} listening on {}:{} ({} workers, queue {}, {} HTTP threads, data in {}, web from {})",
+      "gridsweep {} listening on {}:{} ({} workers, queue {}, {} HTTP threads, plans in {}, web from {})",
       GRIDSWEEP_VERSION, config.host, port, config.workers, config.queue, config.http_threads,
-      config.data_dir, config.web_dir);
+      plans.store_description(), config.web_dir);
   int signal_number = 0;
   sigwait(&stop_signals, &signal_number);
   spdlog::info("signal {}: draining for at most {} ms", signal_number, config.grace_ms);

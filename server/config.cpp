@@ -5,6 +5,8 @@
 #include <charconv>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <thread>
 
 #include "core/options.hpp"
@@ -55,6 +57,9 @@ std::vector<IntOption> int_options() {
        [](ServerConfig& c, long long v) { c.retention_count = static_cast<int>(v); }},
       {"retention-days", 1, 36'500,
        [](ServerConfig& c, long long v) { c.retention_days = static_cast<int>(v); }},
+      {"lease-ms", 100, 3'600'000, [](ServerConfig& c, long long v) { c.lease_ms = static_cast<int>(v); }},
+      {"store-connections", 1, 1000,
+       [](ServerConfig& c, long long v) { c.store_connections = static_cast<int>(v); }},
   };
 }
 
@@ -92,6 +97,17 @@ std::optional<std::string> set_cors_origins(ServerConfig& config, const std::str
   return std::nullopt;
 }
 
+// The file holds the password alone; a final newline, as editors and
+// `kubectl create secret --from-file` leave it, is not part of it.
+std::optional<std::string> read_password_file(ServerConfig& config, const std::string& path) {
+  std::ifstream file(path, std::ios::binary);
+  if (!file) return "cannot read the file '" + path + "'";
+  std::string password((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+  while (!password.empty() && (password.back() == '\n' || password.back() == '\r')) password.pop_back();
+  config.store_password = std::move(password);
+  return std::nullopt;
+}
+
 std::vector<TextOption> text_options() {
   return {
       {"host",
@@ -106,6 +122,13 @@ std::vector<TextOption> text_options() {
          c.data_dir = v;
          return std::nullopt;
        }},
+      {"store",
+       [](ServerConfig& c, const std::string& v) -> std::optional<std::string> {
+         if (v.empty()) return "must not be empty";
+         c.store = v;
+         return std::nullopt;
+       }},
+      {"store-password-file", read_password_file},
       {"web-dir",
        [](ServerConfig& c, const std::string& v) -> std::optional<std::string> {
          c.web_dir = v;
@@ -189,6 +212,8 @@ EnvLookup process_environment() {
 std::variant<ServerConfig, std::string> parse_serve_config(const std::vector<std::string>& args,
                                                            const EnvLookup& env) {
   ServerConfig config;
+  // Not a flag: a command line is visible to every user of the machine.
+  if (auto password = env("GRIDSWEEP_STORE_PASSWORD")) config.store_password = *password;
   for (const auto& name : known_names()) {
     auto value = env(env_name(name));
     if (!value) continue;
@@ -217,6 +242,10 @@ std::variant<ServerConfig, std::string> parse_serve_config(const std::vector<std
   return config;
 }
 
+bool is_postgres_uri(const std::string& store) {
+  return store.rfind("postgresql://", 0) == 0 || store.rfind("postgres://", 0) == 0;
+}
+
 ServerConfig resolve_defaults(ServerConfig config, const std::string& executable_path) {
   const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   if (config.workers == 0) config.workers = cores;
@@ -240,7 +269,14 @@ std::string serve_usage() {
       "Each option can also be set as GRIDSWEEP_<OPTION> (upper case, '-' as '_'); a flag wins.\n"
       "  --host ADDR            listen address (0.0.0.0)\n"
       "  --port N               listen port (8080)\n"
-      "  --data-dir DIR         SQLite plan store (gridsweep-data)\n"
+      "  --data-dir DIR         folder of the default SQLite plan store (gridsweep-data)\n"
+      "  --store PATH|URI       a SQLite file (DATA_DIR/plans.sqlite3) or a postgresql:// URI\n"
+      "                         shared by replicas; the password comes from\n"
+      "                         GRIDSWEEP_STORE_PASSWORD or --store-password-file\n"
+      "  --store-password-file FILE  the PostgreSQL password, alone in the file\n"
+      "  --store-connections N  PostgreSQL connections per replica (8)\n"
+      "  --lease-ms N           PostgreSQL: an async plan's lease; a replica that stops renewing\n"
+      "                         it loses the plan to another after this long (30000)\n"
       "  --web-dir DIR          static viewer (installed share/gridsweep/web, else the source tree)\n"
       "  --workers N            planning threads (one per core)\n"
       "  --max-threads N        threads one plan may use, options.threads capped to it\n"

@@ -26,8 +26,16 @@ struct ServerConfig {
   std::size_t max_body_bytes = 4 * 1024 * 1024;
   api::RequestLimits limits;  ///< max cells, robots, timeouts, JSON depth
   std::string data_dir = "gridsweep-data";
-  std::string web_dir;   ///< empty: the installed or source-tree web/
-  int http_threads = 0;  ///< 0: enough for workers + queue + hostile sockets
+  /// Where plans live: a SQLite file path, or a postgresql:// URI shared by
+  /// replicas; empty: data_dir/plans.sqlite3.
+  std::string store;
+  /// The PostgreSQL password, from GRIDSWEEP_STORE_PASSWORD or the file
+  /// --store-password-file names; never logged.
+  std::string store_password;
+  int lease_ms = 30'000;      ///< how long a claimed async plan stays with a replica unrenewed
+  int store_connections = 8;  ///< PostgreSQL connections a replica opens at most
+  std::string web_dir;        ///< empty: the installed or source-tree web/
+  int http_threads = 0;       ///< 0: enough for workers + queue + hostile sockets
   int backlog = 1024;
   int read_timeout_ms = 5000;
   int keep_alive_s = 2;
@@ -49,6 +57,9 @@ EnvLookup process_environment();
 /// which win over defaults. An error is one sentence naming the flag.
 std::variant<ServerConfig, std::string> parse_serve_config(const std::vector<std::string>& args,
                                                            const EnvLookup& env);
+
+/// True when `store` names a PostgreSQL database rather than a SQLite file.
+bool is_postgres_uri(const std::string& store);
 
 /// The worker count, HTTP threads and web dir after "0 / empty means auto".
 ServerConfig resolve_defaults(ServerConfig config, const std::string& executable_path);

@@ -405,7 +405,6 @@ bool not_modified(const httplib::Request& req, httplib::Response& res, const std
 
 }  // namespace
 
-
 void HttpService::post_repair(const httplib::Request& req, httplib::Response& res) {
   if (!is_json_media_type(req.get_header_value("Content-Type"))) {
     return reply_problem(
@@ -465,6 +464,9 @@ void HttpService::get_readyz(const httplib::Request&, httplib::Response& res) {
     case Readiness::kDraining:
       res.set_header("Retry-After", "5");
       return reply_problem(res, make_problem(ErrorCode::kNotReady, "the service is shutting down"));
+    case Readiness::kStoreUnreachable:
+      res.set_header("Retry-After", "1");
+      return reply_problem(res, make_problem(ErrorCode::kNotReady, "the plan store is unreachable"));
   }
 }
 

@@ -50,6 +50,13 @@ void Metrics::set_gauge_sources(std::function<int()> queue_depth, std::function<
   workers_ = workers;
 }
 
+void Metrics::set_shared_queue_source(std::function<int()> shared_queue_depth,
+                                      std::function<bool()> store_up) {
+  std::lock_guard lock(mutex_);
+  shared_queue_depth_ = std::move(shared_queue_depth);
+  store_up_ = std::move(store_up);
+}
+
 std::string Metrics::render() const {
   std::lock_guard lock(mutex_);
   std::string out;
@@ -85,6 +92,15 @@ std::string Metrics::render() const {
   out += "# HELP gridsweep_workers Planning workers in the pool.\n";
   out += "# TYPE gridsweep_workers gauge\n";
   out += fmt::format("gridsweep_workers {}\n", workers_);
+  if (shared_queue_depth_) {
+    out +=
+        "# HELP gridsweep_shared_queue_depth Async plans waiting in the shared store, for every replica.\n";
+    out += "# TYPE gridsweep_shared_queue_depth gauge\n";
+    out += fmt::format("gridsweep_shared_queue_depth {}\n", shared_queue_depth_());
+    out += "# HELP gridsweep_store_up Whether the shared store answered its last check (1) or not (0).\n";
+    out += "# TYPE gridsweep_store_up gauge\n";
+    out += fmt::format("gridsweep_store_up {}\n", store_up_ && store_up_() ? 1 : 0);
+  }
   return out;
 }
 

@@ -25,6 +25,10 @@ class Metrics {
   /// Gauges read at scrape time, so they can never drift from the pool.
   void set_gauge_sources(std::function<int()> queue_depth, std::function<int()> busy_workers, int workers);
 
+  /// With a store shared by replicas: the plans queued in it for all of
+  /// them, and whether it answers; rendered only once set.
+  void set_shared_queue_source(std::function<int()> shared_queue_depth, std::function<bool()> store_up);
+
   /// Prometheus text exposition format 0.0.4.
   std::string render() const;
 
@@ -40,6 +44,8 @@ class Metrics {
   std::function<int()> queue_depth_;
   std::function<int()> busy_workers_;
   int workers_ = 0;
+  std::function<int()> shared_queue_depth_;
+  std::function<bool()> store_up_;
 };
 
 }  // namespace gridsweep::server

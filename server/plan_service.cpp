@@ -2,8 +2,9 @@
 
 #include <spdlog/spdlog.h>
 
+#include <unistd.h>
+
 #include <ctime>
-#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <random>
 
@@ -12,46 +13,12 @@
 #include "api/stored_document.hpp"
 #include "core/deadline.hpp"
 #include "server/list_query.hpp"
-#include "server/store/sqlite_store.hpp"
+#include "server/plan_job.hpp"
+#include "server/store/open_store.hpp"
 
 namespace gridsweep::server {
 
 using nlohmann::json;
-
-struct PlanService::JobOutcome {
-  PlanOutcome outcome = PlanOutcome::kInternalError;
-  std::string result;   ///< serialised response, when done
-  std::string summary;  ///< the result without paths
-  std::optional<api::ProblemDetails> problem;
-  bool keep_for_restart = false;  ///< cancelled by a shutdown: rerun later
-};
-
-struct PlanService::Job {
-  Job(std::string job_id, api::PlanRequest parsed, std::string request_body, std::int64_t submitted,
-      bool is_async)
-      : id(std::move(job_id)),
-        request(std::move(parsed)),
-        body(std::move(request_body)),
-        submitted_ms(submitted),
-        async(is_async) {}
-
-  std::string id;
-  api::PlanRequest request;
-  std::string body;
-  std::int64_t submitted_ms;
-  bool async;
-  std::string repair_of;  ///< the plan this job repairs; empty for a plan of its own
-  std::chrono::steady_clock::time_point deadline_at{};
-  std::atomic<bool> cancelled{false};
-  std::atomic<CancelReason> reason{CancelReason::kNone};
-  std::promise<JobOutcome> done;
-
-  void cancel(CancelReason why) {
-    CancelReason none = CancelReason::kNone;
-    reason.compare_exchange_strong(none, why);
-    cancelled.store(true);
-  }
-};
 
 namespace {
 
@@ -86,6 +53,14 @@ nlohmann::ordered_json plan_fields(const StoredPlan& row) {
           {"finished_at", timestamp_or_null(row.finished_ms)}};
 }
 
+/// host:pid:random, so that a restarted process never looks like the
+/// replica it replaces.
+std::string new_replica_id() {
+  char host[256] = {};
+  if (gethostname(host, sizeof host - 1) != 0) host[0] = '\0';
+  return fmt::format("{}:{}:{}", host, static_cast<long>(getpid()), new_plan_id().substr(0, 8));
+}
+
 }  // namespace
 
 std::int64_t now_epoch_ms() {
@@ -103,7 +78,11 @@ std::string format_timestamp(std::int64_t epoch_ms) {
 }
 
 PlanService::PlanService(const ServerConfig& config, Metrics& metrics, api::Planner planner)
-    : config_(config), metrics_(metrics), planner_(std::move(planner)), pool_(config.workers, config.queue) {
+    : config_(config),
+      metrics_(metrics),
+      planner_(std::move(planner)),
+      pool_(config.workers, config.queue),
+      replica_id_(new_replica_id()) {
   metrics_.set_gauge_sources([this] { return pool_.queue_depth(); }, [this] { return pool_.busy(); },
                              pool_.workers());
 }
@@ -111,12 +90,28 @@ PlanService::PlanService(const ServerConfig& config, Metrics& metrics, api::Plan
 PlanService::~PlanService() {
   cancel_all(CancelReason::kShutdown);
   pool_.shutdown();
+  stop_store_loop();
 }
 
+Readiness PlanService::readiness() const {
+  const Readiness state = readiness_.load();
+  return state == Readiness::kReady && !store_reachable_.load() ? Readiness::kStoreUnreachable : state;
+}
+
+std::string PlanService::store_description() const { return store_ ? store_->description() : ""; }
+
 void PlanService::start() {
-  store_ =
-      std::make_unique<SqliteStore>((std::filesystem::path(config_.data_dir) / "plans.sqlite3").string());
+  store_ = open_store(config_);
   store_->prune(config_.retention_count, now_epoch_ms() - std::int64_t{config_.retention_days} * 86'400'000);
+  if (store_->shared()) {
+    // Other replicas' running plans are theirs: a dead replica's plans come
+    // back through their expired leases, claimed like any queued plan.
+    metrics_.set_shared_queue_source([this] { return shared_queue_depth_.load(); },
+                                     [this] { return store_reachable_.load(); });
+    readiness_ = Readiness::kReady;
+    store_thread_ = std::thread([this] { store_loop(); });
+    return;
+  }
   store_->requeue_running();
   int recovered = 0;
   for (auto& row : store_->unfinished()) {
@@ -226,11 +221,24 @@ ServiceAnswer PlanService::answer_now(const std::shared_ptr<Job>& job) {
 }
 
 ServiceAnswer PlanService::answer_later(const std::shared_ptr<Job>& job) {
-  if (readiness_ != Readiness::kReady) {
+  if (readiness() != Readiness::kReady) {
     return problem_answer(api::ErrorCode::kNotReady, "the service is not taking plans right now", 1);
   }
   // Stored before it is queued, so a plan we accept survives any crash.
   store_->insert({job->id, PlanStatus::kQueued, job->submitted_ms, 0, job->body, "", "", "", job->repair_of});
+  if (store_->shared()) {
+    // The queue is the store: whichever replica has a free worker first
+    // claims the plan; this one is told to look now.
+    loop_wake_.notify_one();
+    ServiceAnswer answer;
+    answer.status = 202;
+    answer.plan_id = job->id;
+    answer.body =
+        nlohmann::ordered_json{
+            {"id", job->id}, {"status", "queued"}, {"submitted_at", format_timestamp(job->submitted_ms)}}
+            .dump();
+    return answer;
+  }
   ServiceAnswer refused = submit(job);
   if (refused.problem) {
     store_->remove(job->id);
@@ -247,7 +255,7 @@ ServiceAnswer PlanService::answer_later(const std::shared_ptr<Job>& job) {
 }
 
 ServiceAnswer PlanService::submit(std::shared_ptr<Job> job) {
-  if (readiness_ != Readiness::kReady) {
+  if (readiness() != Readiness::kReady) {
     return problem_answer(api::ErrorCode::kNotReady, "the service is not taking plans right now", 1);
   }
   {
@@ -280,13 +288,23 @@ void PlanService::run(const std::shared_ptr<Job>& job) {
   JobOutcome outcome = execute(*job);
   if (!outcome.keep_for_restart) {
     try {
-      persist(*job, outcome);
+      // An async plan deleted while it ran counts as cancelled, even when
+      // the planner finished before it heard of the deletion.
+      if (!persist(*job, outcome) && job->async) outcome.outcome = PlanOutcome::kCancelled;
     } catch (const std::exception& e) {
       spdlog::error("plan {}: cannot store the outcome: {}", job->id, e.what());
       outcome.outcome = PlanOutcome::kInternalError;
       outcome.problem = api::make_problem(api::ErrorCode::kInternal, "the plan could not be stored");
     }
     metrics_.count_plan(outcome.outcome);
+  } else if (job->claim_token > 0) {
+    // Back to the shared queue, so another replica need not wait for the
+    // lease to run out.
+    try {
+      store_->release(job->id, job->claim_token);
+    } catch (const std::exception& e) {
+      spdlog::warn("plan {}: cannot give it back to the queue: {}; its lease will expire", job->id, e.what());
+    }
   }
   forget(job->id);
   if (!job->async) job->done.set_value(std::move(outcome));
@@ -296,7 +314,7 @@ void PlanService::run(const std::shared_ptr<Job>& job) {
 PlanService::JobOutcome PlanService::execute(Job& job) {
   JobOutcome outcome;
   if (job.async) {
-    store_->mark_running(job.id);
+    if (job.claim_token == 0) store_->mark_running(job.id);
     job.deadline_at = std::chrono::steady_clock::now() + std::chrono::milliseconds(job.request.timeout_ms);
   }
   const auto started = std::chrono::steady_clock::now();
@@ -372,8 +390,8 @@ PlanService::JobOutcome PlanService::failed(const Job& job, api::PlanFailure fai
   return outcome;
 }
 
-void PlanService::persist(const Job& job, const JobOutcome& outcome) {
-  if (job.reason.load() == CancelReason::kDeleted) return;
+bool PlanService::persist(const Job& job, const JobOutcome& outcome) {
+  if (job.reason.load() == CancelReason::kDeleted) return false;
   StoredPlan row{job.id,
                  outcome.problem ? PlanStatus::kFailed : PlanStatus::kDone,
                  job.submitted_ms,
@@ -384,12 +402,15 @@ void PlanService::persist(const Job& job, const JobOutcome& outcome) {
                  outcome.summary,
                  job.repair_of};
   if (outcome.problem) row.error = api::to_json(*outcome.problem).dump();
-  if (job.async) {
-    store_->finish(row);
-  } else if (!outcome.problem) {
-    // A synchronous plan is stored once, when done, right before its answer.
-    store_->insert(row);
+  if (job.claim_token > 0) {
+    if (store_->finish_claimed(row, job.claim_token)) return true;
+    spdlog::info("plan {}: deleted or claimed by another replica meanwhile; this outcome is dropped", job.id);
+    return false;
   }
+  if (job.async) return store_->finish(row);
+  // A synchronous plan is stored once, when done, right before its answer.
+  if (!outcome.problem) store_->insert(row);
+  return true;
 }
 
 ServiceAnswer PlanService::find(const std::string& id) {
@@ -466,6 +487,7 @@ void PlanService::drain(std::chrono::milliseconds grace) {
   }
   cancel_all(CancelReason::kShutdown);
   pool_.shutdown();
+  stop_store_loop();
 }
 
 void PlanService::forget(const std::string& id) {

@@ -2,12 +2,14 @@
 
 #include <atomic>
 #include <chrono>
+#include <condition_variable>
 #include <cstdint>
 #include <future>
 #include <memory>
 #include <mutex>
 #include <optional>
 #include <string>
+#include <thread>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -24,7 +26,9 @@
 
 namespace gridsweep::server {
 
-enum class Readiness { kStarting, kReady, kDraining };
+/// kStoreUnreachable: a shared store stopped answering; the service comes
+/// back to kReady by itself once it answers again.
+enum class Readiness { kStarting, kReady, kDraining, kStoreUnreachable };
 
 /// What a caller hears back: a JSON document (already serialised) with its
 /// status, or a problem.
@@ -49,7 +53,9 @@ class PlanService {
 
   /// Opens the store, prunes it and requeues work left by a previous process.
   void start();
-  Readiness readiness() const { return readiness_.load(); }
+  Readiness readiness() const;
+  /// The store as the logs may name it (no password).
+  std::string store_description() const;
 
   ServiceAnswer plan_now(api::PlanRequest request, std::string body);
   ServiceAnswer plan_later(api::PlanRequest request, std::string body);
@@ -91,10 +97,21 @@ class PlanService {
   void run(const std::shared_ptr<Job>& job);
   JobOutcome execute(Job& job);
   JobOutcome failed(const Job& job, api::PlanFailure failure);
-  void persist(const Job& job, const JobOutcome& outcome);
+  /// Stores the outcome; false when the plan was deleted (or, in a shared
+  /// store, claimed by another replica) meanwhile and nothing was stored.
+  bool persist(const Job& job, const JobOutcome& outcome);
   void forget(const std::string& id);
   void cancel_all(CancelReason reason);
   void maybe_prune();
+  /// The shared store's side: claims queued plans while workers are free,
+  /// renews the leases of the plans this replica runs and watches that the
+  /// store answers, until stop_store_loop.
+  void store_loop();
+  void check_store();
+  void claim_plans();
+  void dispatch(ClaimedPlan claimed);
+  void renew_claims();
+  void stop_store_loop();
   std::optional<ServiceAnswer> replay(const std::string& key, const std::string& body, bool async);
 
   const ServerConfig config_;
@@ -108,6 +125,13 @@ class PlanService {
   std::unordered_map<std::string, std::shared_ptr<Job>> jobs_;
   std::mutex keys_mutex_;
   std::unordered_set<std::string> keys_in_flight_;  ///< Idempotency-Keys whose first plan is not answered yet
+  const std::string replica_id_;                    ///< names this process's leases in a shared store
+  std::atomic<bool> store_reachable_{true};
+  std::atomic<int> shared_queue_depth_{0};
+  std::mutex loop_mutex_;
+  std::condition_variable loop_wake_;
+  bool loop_stopping_ = false;
+  std::thread store_thread_;
 };
 
 /// RFC 3339 UTC with milliseconds: "2026-12-13T23:04:39.123Z".
