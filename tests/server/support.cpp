@@ -145,8 +145,6 @@ std::string binary_path() {
 
 bool have_binary() { return !binary_path().empty() && std::filesystem::exists(binary_path()); }
 
-namespace {
-
 int free_port() {
   int fd = ::socket(AF_INET, SOCK_STREAM, 0);
   sockaddr_in addr{};
@@ -158,8 +156,6 @@ int free_port() {
   ::close(fd);
   return ntohs(addr.sin_port);
 }
-
-}  // namespace
 
 ChildServer::ChildServer(const std::string& data_dir, std::vector<std::string> extra_args) {
   port_ = free_port();

@@ -99,6 +99,8 @@ class ChildServer {
   pid_t pid_ = -1;
   int port_ = -1;
 };
+/// A loopback port nothing listens on right now.
+int free_port();
 bool have_binary();
 std::string binary_path();
 
