@@ -2,6 +2,7 @@
 # ReadWriteOnce volume, so replicas would not share it), probes on /healthz
 # (the process answers) and /readyz (the store is open and jobs are requeued),
 # and a grace period longer than the server's drain (--grace-ms, 10 s).
+# For several replicas on PostgreSQL: gridsweep-replicated.yaml.
 apiVersion: v1
 kind: PersistentVolumeClaim
 metadata:

@@ -122,10 +122,10 @@ void PgPool::give_back(std::unique_ptr<PgConnection> connection) {
 }
 
 std::string redact_uri(const std::string& uri) {
-  static const std::regex userinfo_password(R"(^([a-z]+://[^:/@?]*):[^@/?]*@)", std::regex::icase);
-  static const std::regex query_password(R"(([?&]password=)[^&]*)", std::regex::icase);
-  std::string redacted = std::regex_replace(uri, userinfo_password, "$1:***@");
-  return std::regex_replace(redacted, query_password, "$1***");
+  static const std::regex kUserinfoPassword(R"(^([a-z]+://[^:/@?]*):[^@/?]*@)", std::regex::icase);
+  static const std::regex kQueryPassword(R"(([?&]password=)[^&]*)", std::regex::icase);
+  std::string redacted = std::regex_replace(uri, kUserinfoPassword, "$1:***@");
+  return std::regex_replace(redacted, kQueryPassword, "$1***");
 }
 
 }  // namespace gridsweep::server

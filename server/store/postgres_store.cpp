@@ -14,7 +14,7 @@ constexpr const char* kPruneLock = "727100002";
 /// Schema steps in order; version N is the Nth. A step is never edited
 /// once released: a change is a new step.
 const std::vector<const char*>& migrations() {
-  static const std::vector<const char*> steps = {
+  static const std::vector<const char*> kSteps = {
       // 1: plans (also the async job queue) and idempotency keys.
       "CREATE TABLE plans ("
       " seq bigserial NOT NULL UNIQUE, id text PRIMARY KEY, status text NOT NULL,"
@@ -30,7 +30,7 @@ const std::vector<const char*>& migrations() {
       "NULL);"
       "CREATE INDEX idempotency_keys_by_age ON idempotency_keys (created_ms);",
   };
-  return steps;
+  return kSteps;
 }
 
 constexpr const char* kPlanColumns =
@@ -156,6 +156,7 @@ std::vector<std::string> PostgresStore::repairs_of(const std::string& id) {
   const PgRows rows =
       pool_.acquire()->exec("SELECT id FROM plans WHERE repair_of = $1 ORDER BY submitted_ms, seq", {id});
   std::vector<std::string> ids;
+  ids.reserve(static_cast<std::size_t>(rows.size()));
   for (int row = 0; row < rows.size(); ++row) ids.push_back(rows.text(row, 0));
   return ids;
 }
@@ -171,6 +172,7 @@ std::vector<StoredPlan> PostgresStore::unfinished() {
                              " FROM plans WHERE status IN ('queued', 'running') ORDER BY submitted_ms, seq")
                                 .c_str());
   std::vector<StoredPlan> plans;
+  plans.reserve(static_cast<std::size_t>(rows.size()));
   for (int row = 0; row < rows.size(); ++row) plans.push_back(read_plan(rows, row, true));
   return plans;
 }

@@ -29,13 +29,14 @@ add_executable(store_tests
   support.cpp
   postgres_instance.cpp
   store_contract_test.cpp
+  store_config_test.cpp
   replicas_test.cpp)
 target_link_libraries(store_tests PRIVATE gridsweep_server gridsweep_test_support GTest::gtest_main gridsweep_warnings)
 if(TARGET gridsweep)
   add_dependencies(store_tests gridsweep)
   target_compile_definitions(store_tests PRIVATE GRIDSWEEP_BINARY="$<TARGET_FILE:gridsweep>")
 endif()
-add_test(NAME store_contract_sqlite COMMAND store_tests --gtest_filter=Stores/StoreContract.*/Sqlite:StoreUri.*)
+add_test(NAME store_contract_sqlite COMMAND store_tests --gtest_filter=Stores/StoreContract.*/Sqlite:StoreUri.*:StoreConfig.*)
 set_tests_properties(store_contract_sqlite PROPERTIES LABELS server TIMEOUT 120)
 # Skipped (not failed) without PostgreSQL, and ctest says so.
 add_test(NAME store_contract_postgres COMMAND store_tests --gtest_filter=Stores/StoreContract.*/Postgres:PostgresSchema.*)
