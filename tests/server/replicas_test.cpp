@@ -155,16 +155,15 @@ TEST_F(Replicas, AKilledReplicasPlanIsPlannedByAnotherOnceItsLeaseExpires) {
 }
 
 TEST_F(Replicas, PlansSurviveReplicasKilledAtRandom) {
-  constexpr int kPlans = 200;
+  constexpr int kPlans = 500;
   std::vector<std::unique_ptr<ChildServer>> replicas;
-  replicas.push_back(replica());
-  replicas.push_back(replica());
+  for (int i = 0; i < 3; ++i) replicas.push_back(replica());
   std::vector<std::string> ids;
   std::mt19937 random(21);
-  // Submissions go to whichever replica is up; one of the two is killed
-  // and restarted every few dozen plans, while plans run on both.
+  // Submissions go to a random replica; every 40 plans one replica, chosen
+  // at random, is killed and started again, while plans run on all three.
   for (int i = 0; i < kPlans; ++i) {
-    if (i % 25 == 24) {
+    if (i % 40 == 39) {
       const std::size_t victim = random() % replicas.size();
       replicas[victim]->signal(SIGKILL);
       replicas[victim]->wait_exit(std::chrono::seconds(10));
@@ -195,6 +194,12 @@ TEST_F(Replicas, ReadinessFollowsTheDatabaseAndComesBackByItself) {
   const std::string before = submit_async(on_a, small_plan_body());
   ASSERT_FALSE(before.empty());
   ASSERT_EQ(wait_finished(on_a, before)["status"], "done");
+  // A plan running while the database goes away cannot be stored; its
+  // lease runs out and it is planned again once the database is back.
+  const std::string body = large_plan_body(400, 2, 120'000);
+  const std::string running = submit_async(on_a, body);
+  ASSERT_FALSE(running.empty());
+  ASSERT_TRUE(eventually([&] { return status_of(on_a, running) == "running"; }));
   ASSERT_TRUE(server_->stop());
   EXPECT_TRUE(eventually([&] {
     auto ready = on_a.Get("/readyz");
@@ -212,6 +217,9 @@ TEST_F(Replicas, ReadinessFollowsTheDatabaseAndComesBackByItself) {
     return ready && ready->status == 200;
   })) << "ready again without a restart";
   EXPECT_EQ(status_of(on_a, before), "done") << "no plan lost";
+  const json replanned = wait_finished(on_a, running, std::chrono::seconds(120));
+  EXPECT_EQ(replanned["status"], "done") << replanned.dump().substr(0, 300);
+  EXPECT_EQ(plan_response_violation(body, replanned["result"]), "");
   const std::string after = submit_async(on_a, small_plan_body());
   ASSERT_FALSE(after.empty());
   EXPECT_EQ(wait_finished(on_a, after)["status"], "done");
