@@ -157,8 +157,10 @@ TEST_F(Replicas, AKilledReplicasPlanIsPlannedByAnotherOnceItsLeaseExpires) {
 TEST_F(Replicas, PlansSurviveReplicasKilledAtRandom) {
   constexpr int kPlans = 500;
   std::vector<std::unique_ptr<ChildServer>> replicas;
+  replicas.reserve(3);
   for (int i = 0; i < 3; ++i) replicas.push_back(replica());
   std::vector<std::string> ids;
+  ids.reserve(kPlans);
   std::mt19937 random(21);
   // Submissions go to a random replica; every 40 plans one replica, chosen
   // at random, is killed and started again, while plans run on all three.

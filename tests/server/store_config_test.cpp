@@ -10,7 +10,7 @@
 namespace gridsweep::server::testing {
 namespace {
 
-EnvLookup env_of(std::map<std::string, std::string> values) {
+EnvLookup env_of(const std::map<std::string, std::string>& values) {
   return [values](const std::string& name) -> std::optional<std::string> {
     auto it = values.find(name);
     if (it == values.end()) return std::nullopt;

@@ -206,6 +206,7 @@ TEST_P(StoreContract, ConcurrentClaimersTakeEveryPlanExactlyOnce) {
   std::mutex mutex;
   std::multiset<std::string> claimed;
   std::vector<std::thread> claimers;
+  claimers.reserve(4);
   for (int c = 0; c < 4; ++c) {
     claimers.emplace_back([&, c] {
       auto handle = open();
@@ -276,6 +277,7 @@ TEST(PostgresSchema, ReplicasStartingTogetherMigrateOnce) {
   const std::string uri = server->create_database();
   std::vector<std::thread> replicas;
   std::atomic<int> opened{0};
+  replicas.reserve(4);
   for (int i = 0; i < 4; ++i) {
     replicas.emplace_back([&] {
       PostgresStore store(uri, server->password(), 1);
