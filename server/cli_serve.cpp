@@ -11,6 +11,7 @@
 #include "server/http_server.hpp"
 #include "server/metrics.hpp"
 #include "server/plan_service.hpp"
+#include "server/store/plan_store.hpp"
 
 namespace gridsweep::server {
 namespace {
@@ -19,6 +20,32 @@ std::string executable_path() {
   std::error_code ec;
   auto path = std::filesystem::read_symlink("/proc/self/exe", ec);
   return ec ? std::string() : path.string();
+}
+
+// A shared database may come up after the replicas (a compose file, a
+// cluster restart): the replica waits for it, not ready, rather than exit;
+// a stop signal meanwhile ends the wait. A SQLite file that cannot be
+// opened will not open later, so that is an exit.
+enum class Started { kYes, kFailed, kStopped };
+
+Started start_plans(PlanService& plans, bool shared_store, const sigset_t& stop_signals) {
+  while (true) {
+    try {
+      plans.start();
+      return Started::kYes;
+    } catch (const StoreUnreachable& e) {
+      if (!shared_store) {
+        spdlog::error("cannot start: {}", e.what());
+        return Started::kFailed;
+      }
+      spdlog::warn("waiting for the plan store: {}", e.what());
+    } catch (const std::exception& e) {
+      spdlog::error("cannot start: {}", e.what());
+      return Started::kFailed;
+    }
+    const timespec pause{2, 0};
+    if (sigtimedwait(&stop_signals, nullptr, &pause) > 0) return Started::kStopped;
+  }
 }
 
 int serve(const ServerConfig& config, const sigset_t& stop_signals) {
@@ -31,14 +58,12 @@ int serve(const ServerConfig& config, const sigset_t& stop_signals) {
     return 1;
   }
   std::thread listener([&http] { http.listen(); });
-  try {
-    // /readyz answers 503 while the store opens and old jobs are requeued.
-    plans.start();
-  } catch (const std::exception& e) {
-    spdlog::error("cannot start: {}", e.what());
+  // /readyz answers 503 while the store opens and old jobs are requeued.
+  const Started started = start_plans(plans, is_postgres_uri(config.store), stop_signals);
+  if (started != Started::kYes) {
     http.stop();
     listener.join();
-    return 1;
+    return started == Started::kStopped ? 0 : 1;
   }
   spdlog::info(
       "gridsweep {} listening on {}:{} ({} workers, queue {}, {} HTTP threads, plans in {}, web from {})",

@@ -18,6 +18,7 @@
 #include "server/list_query.hpp"
 #include "server/route_rules.hpp"
 #include "server/static_files.hpp"
+#include "server/store/plan_store.hpp"
 
 namespace gridsweep::server {
 namespace {
@@ -270,8 +271,12 @@ void HttpService::install_edge_handlers() {
   server_.set_exception_handler(
       [](const httplib::Request& req, httplib::Response& res, const std::exception_ptr& error) {
         std::string what = "unknown exception";
+        bool store_unreachable = false;
         try {
           if (error) std::rethrow_exception(error);
+        } catch (const StoreUnreachable& e) {
+          what = e.what();
+          store_unreachable = true;
         } catch (const std::exception& e) {
           what = e.what();
         } catch (...) {
@@ -282,6 +287,12 @@ void HttpService::install_edge_handlers() {
         res.headers.clear();
         res.body.clear();
         if (!request_id.empty()) res.set_header("X-Request-Id", request_id);
+        if (store_unreachable) {
+          // A shared store that went away: /readyz already says 503, and
+          // the same request succeeds once the store is back.
+          res.set_header("Retry-After", "1");
+          return reply_problem(res, make_problem(ErrorCode::kNotReady, "the plan store is unreachable"));
+        }
         reply_problem(
             res, make_problem(ErrorCode::kInternal, "internal error; the request id is in the server log"));
       });

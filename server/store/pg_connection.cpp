@@ -1,5 +1,7 @@
 #include "server/store/pg_connection.hpp"
 
+#include "server/store/plan_store.hpp"
+
 #include <libpq-fe.h>
 
 #include <regex>
@@ -49,7 +51,7 @@ PgConnection::PgConnection(const std::string& uri, const std::string& password) 
     PQfinish(conn_);
     conn_ = nullptr;
     while (!message.empty() && (message.back() == '\n' || message.back() == ' ')) message.pop_back();
-    throw std::runtime_error("plan store: cannot connect to PostgreSQL: " + message);
+    throw StoreUnreachable("plan store: cannot connect to PostgreSQL: " + message);
   }
 }
 
@@ -71,6 +73,7 @@ PgRows PgConnection::exec(const char* sql, const std::vector<std::string>& param
   if (status != PGRES_COMMAND_OK && status != PGRES_TUPLES_OK) {
     std::string message = PQerrorMessage(conn_);
     while (!message.empty() && (message.back() == '\n' || message.back() == ' ')) message.pop_back();
+    if (PQstatus(conn_) == CONNECTION_BAD) throw StoreUnreachable("plan store: " + message);
     throw std::runtime_error("plan store: " + message);
   }
   return rows;

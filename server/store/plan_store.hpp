@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -54,6 +55,13 @@ struct PlanPage {
 struct ClaimedPlan {
   StoredPlan plan;
   std::int64_t token = 0;
+};
+
+/// Thrown when the store cannot be reached at all (rather than refusing a
+/// statement): the request may succeed on retry, so it is a 503.
+class StoreUnreachable : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
 };
 
 /// Where plans and idempotency keys live. Every method may throw

@@ -213,6 +213,10 @@ TEST_F(Replicas, ReadinessFollowsTheDatabaseAndComesBackByItself) {
   auto refused = on_a.Post("/v1/plans", {{"Prefer", "respond-async"}}, small_plan_body(), "application/json");
   ASSERT_TRUE(refused);
   EXPECT_EQ(refused->status, 503);
+  auto unreadable = on_a.Get("/v1/plans/" + before);
+  ASSERT_TRUE(unreadable);
+  EXPECT_EQ(unreadable->status, 503) << "a read waits for the store too, with Retry-After";
+  EXPECT_EQ(unreadable->get_header_value("Retry-After"), "1");
   ASSERT_TRUE(server_->start());
   EXPECT_TRUE(eventually([&] {
     auto ready = on_a.Get("/readyz");
@@ -225,6 +229,24 @@ TEST_F(Replicas, ReadinessFollowsTheDatabaseAndComesBackByItself) {
   const std::string after = submit_async(on_a, small_plan_body());
   ASSERT_FALSE(after.empty());
   EXPECT_EQ(wait_finished(on_a, after)["status"], "done");
+}
+
+TEST_F(Replicas, AReplicaStartedBeforeTheDatabaseWaitsForIt) {
+  ASSERT_TRUE(server_->stop());
+  ChildServer early(dir_.path(), {"--store", uri_, "--lease-ms", kLeaseMs, "--workers", "1"});
+  auto client = early.client(5);
+  EXPECT_TRUE(eventually([&] {
+    auto healthy = client.Get("/healthz");
+    return healthy && healthy->status == 200;
+  })) << "it listens and is healthy";
+  auto ready = client.Get("/readyz");
+  ASSERT_TRUE(ready);
+  EXPECT_EQ(ready->status, 503);
+  ASSERT_TRUE(server_->start());
+  EXPECT_TRUE(early.wait_healthy(std::chrono::seconds(30))) << "ready once the database is up";
+  const std::string id = submit_async(client, small_plan_body());
+  ASSERT_FALSE(id.empty());
+  EXPECT_EQ(wait_finished(client, id)["status"], "done");
 }
 
 TEST_F(Replicas, ThePasswordCanComeFromAFileAndIsNeverLogged) {
