@@ -80,6 +80,25 @@ export async function post_plan(request) {
   return body;
 }
 
+// Asks for the plan to run in the background (RFC 7240): the answer is 202
+// with the queued plan's {id, status, submitted_at} (or 200 with the plan,
+// should a server not honour the preference). A refused request is still
+// refused at once, as a 4xx problem.
+export async function post_plan_async(request) {
+  const { body, status } = await call('v1/plans', {
+    method: 'POST',
+    headers: { 'Content-Type': 'application/json', Prefer: 'respond-async' },
+    body: JSON.stringify(request),
+  });
+  return { body, accepted: status === 202 };
+}
+
+// Deleting a queued or running plan cancels it; the server keeps no record
+// of it afterwards (its GET is a 404).
+export async function delete_plan(id) {
+  await call(`v1/plans/${encodeURIComponent(id)}`, { method: 'DELETE' });
+}
+
 export async function get_plan(id) {
   const { body } = await call(`v1/plans/${encodeURIComponent(id)}`);
   return body;

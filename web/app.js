@@ -10,7 +10,7 @@ import { download, export_plan, load_example, load_examples, load_file, load_map
 import { after_world_edit, set_robot_motion } from './form.js';
 import { el, hide_errors, renderer, set_status, show_error, state } from './page.js';
 import { set_time, start_playback, stop_playback } from './playback.js';
-import { plan } from './planning.js';
+import { cancel_plan, plan } from './planning.js';
 import { open_stored_plan, refresh_recent } from './recent.js';
 import { after_edit, step_history } from './scene.js';
 
@@ -25,6 +25,7 @@ function option_input(id, key, parse) {
 
 function wire_controls() {
   el('plan-button').addEventListener('click', plan);
+  el('cancel-button').addEventListener('click', cancel_plan);
   el('example-select').addEventListener('change', (event) => {
     if (event.target.value) load_example(event.target.value);
   });
@@ -51,6 +52,12 @@ function wire_controls() {
   option_input('k1-input', 'k1', Number);
   option_input('k2-input', 'k2', Number);
   option_input('supplemental-input', 'supplemental_paths', Number);
+  // The budget is typed in seconds and sent as options.timeout_ms; a value
+  // that is not a number goes as typed, for the server to name.
+  option_input('budget-input', 'timeout_ms', (text) => {
+    const seconds = Number(text);
+    return Number.isFinite(seconds) ? Math.round(seconds * 1000) : text;
+  });
   el('load-file').addEventListener('change', (event) => {
     const [file] = event.target.files;
     if (file) load_file(file);

@@ -20,7 +20,7 @@ function describe_cell(cell) {
     const owner = state.plan?.response?.assignment?.[r]?.[c];
     const robots = state.plan?.response?.robots ?? model.robots;
     if (owner !== undefined && owner >= 0) {
-      parts.push(`sub-area of robot ${robots[owner]?.id} (#${owner + 1})`);
+      parts.push(`sub-area of robot ${robots[owner]?.id} (#${model.marker_of(owner)})`);
       const path = state.plan?.response?.robots?.[owner]?.path ?? [];
       const step = path.findIndex((cell) => cell[0] === r && cell[1] === c);
       if (step >= 0) parts.push(`swept at step ${step} of ${path.length - 1}`);

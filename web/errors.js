@@ -1,7 +1,10 @@
 // Shows a problem document (RFC 9457) next to the fields at fault. Each
 // error's JSON Pointer is matched against the `data-error-for` pointers of
-// the page, longest prefix first, so /robots/1/start lands on robot 1's
-// entry and /map/cells/3 on the map section.
+// the page, longest prefix first, so /robots/1/start lands on the second
+// robot's entry and /map/cells/3 on the map section. The message names the
+// place as the page shows it (error_text.js), never by the bare pointer.
+
+import { advice_for, in_page_words, place_of } from './error_text.js';
 
 function decode_segment(segment) {
   return segment.replace(/~1/g, '/').replace(/~0/g, '~');
@@ -23,14 +26,26 @@ function element_for(root, segments) {
 
 // The message goes after an input (inside its group) or at the end of a
 // section, so it reads next to what it is about.
-function attach_message(element, pointer, text) {
-  const message = document.createElement('p');
+export function error_message_element(tag, error, model) {
+  const message = document.createElement(tag);
+  message.dataset.path = error.path ?? '';
+  const where = document.createElement('strong');
+  where.textContent = place_of(error.path, model);
+  const text = in_page_words(error.message ?? String(error), model);
+  message.append(where, ': ', /[.!?]$/.test(text) ? text : `${text}.`);
+  const advice = advice_for(error, model);
+  if (advice) {
+    const what = document.createElement('span');
+    what.className = 'advice';
+    what.textContent = ` ${advice}`;
+    message.append(what);
+  }
+  return message;
+}
+
+function attach_message(element, error, model) {
+  const message = error_message_element('p', error, model);
   message.className = 'field-error';
-  message.setAttribute('role', 'alert');
-  message.dataset.path = pointer;
-  const where = document.createElement('code');
-  where.textContent = pointer;
-  message.append(where, ' ', text);
   if (element.matches('input, select, textarea')) {
     element.setAttribute('aria-invalid', 'true');
     element.insertAdjacentElement('afterend', message);
@@ -46,21 +61,14 @@ export function clear_field_errors(root) {
   root.querySelectorAll('.has-error').forEach((element) => element.classList.remove('has-error'));
 }
 
-// Returns the errors no field took, for the banner, and the robot indexes
-// named, so the canvas can mark them too.
-export function show_field_errors(root, errors) {
-  const unplaced = [];
+// Returns the robot indexes named, so the canvas can mark them too.
+export function show_field_errors(root, errors, model) {
   const robots = new Set();
   for (const error of errors || []) {
     const segments = pointer_segments(error.path);
     if (segments[0] === 'robots' && /^\d+$/.test(segments[1] ?? '')) robots.add(Number(segments[1]));
     const element = element_for(root, segments);
-    const text = error.message || String(error);
-    if (element) {
-      attach_message(element, error.path, text);
-    } else {
-      unplaced.push(error);
-    }
+    if (element) attach_message(element, error, model);
   }
-  return { unplaced, robots: [...robots] };
+  return { robots: [...robots] };
 }

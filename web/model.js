@@ -40,6 +40,13 @@ export class PlanRequestModel {
     return this.colours_.get(robot);
   }
 
+  // The number robot `index` is shown by (its marker, its list entry, the
+  // errors about it): 1-based and, like its colour, its own for as long as
+  // it lives, so that removing a robot renumbers no other.
+  marker_of(index) {
+    return this.colour_of(index) + 1;
+  }
+
   // A copy of everything an edit can change, for undo; robots keep their
   // colours through it.
   snapshot() {

@@ -4,7 +4,8 @@
 
 import { ApiError } from './api.js';
 import { PlanRenderer } from './render.js';
-import { clear_field_errors, show_field_errors } from './errors.js';
+import { clear_field_errors, error_message_element, show_field_errors } from './errors.js';
+import { in_page_words } from './error_text.js';
 import { area_rgb, css_rgb } from './colors.js';
 
 export const el = (id) => document.getElementById(id);
@@ -19,6 +20,7 @@ export const state = {
   cursor: null,
   carried_robot: -1,
   open_token: 0,
+  job: null, // the plan in flight: {id, status, started, cancelled, ...}
 };
 
 export const renderer = new PlanRenderer(el('plan-canvas'), el('canvas-wrap'));
@@ -40,24 +42,39 @@ export function hide_errors() {
   renderer.set_error_robots([]);
 }
 
+// What the person at the page can do about an answer, by its status.
+const kAdvice = {
+  503: 'The server is busy or restarting: wait a moment and plan again.',
+  504: 'Raise the time budget under Options (at most 300 s), or choose a faster partitioner (rpep is the fastest on large maps).',
+};
+
+// The banner: the problem in the page's words. A refusal with errors is
+// summed up by their count and listed, each naming its place as the page
+// shows it (robot 2 (r2), Option k1, ...) and what to do, and each is also
+// shown next to its field; the server's detail, which quotes the request's
+// 0-based pointers, is not repeated.
 export function show_error(error, what = 'The request was not planned') {
   const banner = el('error-banner');
-  const sentence = document.createElement('p');
-  sentence.textContent = error.message;
-  banner.replaceChildren(sentence);
   const problem = error instanceof ApiError ? error.problem : null;
-  if (problem && Array.isArray(problem.errors)) {
-    const { unplaced, robots } = show_field_errors(document, problem.errors);
-    if (unplaced.length > 0) {
-      const list = document.createElement('ul');
-      for (const item of unplaced) {
-        const entry = document.createElement('li');
-        entry.textContent = item.path ? `${item.path}: ${item.message}` : String(item.message);
-        list.appendChild(entry);
-      }
-      banner.appendChild(list);
-    }
-    renderer.set_error_robots(robots);
+  const errors = Array.isArray(problem?.errors) ? problem.errors : [];
+  const sentence = document.createElement('p');
+  const count = errors.length;
+  sentence.textContent = count > 0
+    ? `${what}: ${count === 1 ? 'one problem' : `${count} problems`} in the request, also shown next to ${count === 1 ? 'its field' : 'their fields'}.`
+    : in_page_words(error.message, state.model);
+  banner.replaceChildren(sentence);
+  if (count > 0) {
+    const list = document.createElement('ul');
+    for (const item of errors) list.appendChild(error_message_element('li', item, state.model));
+    banner.appendChild(list);
+    renderer.set_error_robots(show_field_errors(document, errors, state.model).robots);
+  }
+  const advice = error instanceof ApiError ? kAdvice[error.status] : undefined;
+  if (advice) {
+    const line = document.createElement('p');
+    line.className = 'advice';
+    line.textContent = advice;
+    banner.appendChild(line);
   }
   banner.hidden = false;
   const status = error instanceof ApiError && error.status ? ` (HTTP ${error.status})` : '';
@@ -69,5 +86,7 @@ export function make_swatch(index) {
   swatch.className = 'swatch';
   swatch.style.background = css_rgb(area_rgb(state.model?.colour_of ? state.model.colour_of(index) : index));
   swatch.setAttribute('aria-hidden', 'true');
+  // The marker's number, as the canvas draws it on the robot's start.
+  if (state.model?.marker_of) swatch.textContent = String(state.model.marker_of(index));
   return swatch;
 }

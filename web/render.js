@@ -260,7 +260,7 @@ export class PlanRenderer {
       ctx.font = `bold ${Math.round(radius * 1.05)}px system-ui, sans-serif`;
       ctx.textAlign = 'center';
       ctx.textBaseline = 'middle';
-      ctx.fillText(String(index + 1), x, y + radius * 0.05);
+      ctx.fillText(String(this.model_?.marker_of ? this.model_.marker_of(index) : index + 1), x, y + radius * 0.05);
     }
   }
 

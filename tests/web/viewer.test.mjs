@@ -32,9 +32,10 @@ const kSkip = 77;
 // Chromium logs every non-2xx fetch as a console error; the tests that ask
 // for an error on purpose expect exactly their lines: a 422 for a robot on
 // an obstacle and one for a robot on a blocked coverage cell, a 404 for an
-// unknown plan, a 400 for a refused export.
+// unknown plan, a 400 for a refused export, and a third 422 for a robot on
+// an obstacle after another's removal.
 const kExpectedErrors = [
-  [/Failed to load resource: the server responded with a status of 422/, 2],
+  [/Failed to load resource: the server responded with a status of 422/, 3],
   [/Failed to load resource: the server responded with a status of 404/, 1],
   [/Failed to load resource: the server responded with a status of 400/, 1],
 ];
@@ -160,13 +161,36 @@ async function metric(target, key) {
   return target.locator(`#metrics tr[data-metric="${key}"] td`).textContent();
 }
 
-// Clicks the plan button and returns the POST /v1/plans exchange.
+// The record of a plan once it is done or failed, read by the test itself.
+async function settled_record(id) {
+  for (let waited = 0; waited < 120000; waited += 100) {
+    const record = await (await fetch(`${server.base_url}/v1/plans/${encodeURIComponent(id)}`)).json();
+    if (record.status === 'done' || record.status === 'failed') return record;
+    await sleep(100);
+  }
+  throw new Error(`plan ${id} did not finish`);
+}
+
+// Clicks the plan button and returns the exchange as a synchronous POST
+// would have answered it: the page plans with `Prefer: respond-async`, so a
+// 202 is followed to the plan's record (200 and the plan when done, the
+// problem and its status when failed) and to the page's drawing of it. A
+// request refused at once is the POST's own answer.
 async function plan_with_click(target) {
   const [response] = await Promise.all([
     target.waitForResponse((r) => r.url().endsWith('/v1/plans') && r.request().method() === 'POST'),
     target.click('#plan-button'),
   ]);
-  return { status: response.status(), body: await response.json(), request: response.request().postDataJSON() };
+  const request = response.request().postDataJSON();
+  assert.equal(response.request().headers().prefer, 'respond-async', 'the page plans asynchronously');
+  const answer = await response.json();
+  if (response.status() !== 202) return { status: response.status(), body: answer, request };
+  assert.equal(response.headers()['preference-applied'], 'respond-async');
+  assert.ok(response.headers().location?.endsWith(`/v1/plans/${answer.id}`), `Location names the plan: ${response.headers().location}`);
+  const record = await settled_record(answer.id);
+  await target.waitForFunction(() => !document.getElementById('plan-button').hasAttribute('aria-busy'));
+  if (record.status === 'done') return { status: 200, body: record.result, request };
+  return { status: record.error.status, body: record.error, request };
 }
 
 async function wait_for_metric(target, key, expected) {
@@ -356,9 +380,10 @@ test('a refused export shows the API\'s problem', async () => {
   assert.equal(exchange.status(), 400);
   const problem = await exchange.json();
   await page.locator('#error-banner:not([hidden])').waitFor();
-  assert.ok((await page.locator('#error-banner').textContent()).includes(problem.detail), 'the problem\'s sentence is shown');
   const at_input = problem.errors?.find((error) => error.path === '/query/max_nodes');
   assert.ok(at_input, `the problem names the query parameter: ${JSON.stringify(problem)}`);
+  const banner = await page.locator('#error-banner').textContent();
+  assert.ok(banner.includes(`VDA 5050 base nodes: ${at_input.message}`), `the banner names the field by its label: ${banner}`);
   assert.ok((await page.locator('#max-nodes-input + .field-error').textContent()).includes(at_input.message), 'its message sits by the input');
   await screenshot(page, 'viewer-export-refused.png');
   await page.fill('#max-nodes-input', '');
@@ -446,8 +471,14 @@ test('an invalid edit shows the API\'s message next to the robot at fault', asyn
   const entry = page.locator('#robot-list > li').nth(1);
   await entry.locator('.field-error').first().waitFor();
   assert.ok((await entry.locator('.field-error').allTextContents()).some((text) => text.includes(at_fault.message)));
-  assert.ok((await page.locator('#error-banner').textContent()).includes(exchange.body.detail));
-  assert.equal(await page.locator('#robot-list > li').nth(0).locator('.field-error').count(), 0, 'robot 0 is not blamed');
+  // The robot is named as the page shows it (its marker, 2, and its id),
+  // never by the request's 0-based pointer, and the sentence says what to do.
+  const banner = await page.locator('#error-banner').textContent();
+  assert.ok(banner.includes(`Robot 2 (${robot.id}), start cell: ${at_fault.message}`), `the banner names the robot: ${banner}`);
+  assert.match(banner, /Move the robot to a free cell/);
+  assert.doesNotMatch(banner, /\/robots\//, 'no JSON Pointer in the banner');
+  assert.equal(await entry.locator('.swatch').textContent(), '2', 'the list shows the marker number');
+  assert.equal(await page.locator('#robot-list > li').nth(0).locator('.field-error').count(), 0, 'the first robot is not blamed');
   await screenshot(page, 'viewer-invalid.png');
   // Undo the edit so the next tests start from a valid map.
   await click_cell(page, robot.start[0], robot.start[1]);
@@ -651,6 +682,34 @@ test('removing a robot keeps the others\' ids and colours', async () => {
   assert.equal(added[2].colour, before[0].colour);
 });
 
+test('after a removal, errors name the robots by the markers they kept', async () => {
+  await page.selectOption('#example-select', 'tiny-10-2.json');
+  await page.waitForFunction(() => document.getElementById('plan-canvas').dataset.rows === '10');
+  await page.waitForFunction(() => document.getElementById('undo-button').disabled && document.getElementById('robot-list').children.length === 2);
+  await page.check('input[name="tool"][value="robot"]');
+  await click_cell(page, 5, 4);
+  const markers = () => page.$$eval('#robot-list > li .swatch', (swatches) => swatches.map((swatch) => swatch.textContent));
+  assert.deepEqual(await markers(), ['1', '2', '3']);
+  await page.click('#robot-list > li .remove-robot');
+  assert.deepEqual(await markers(), ['2', '3'], 'the robots left keep their marker numbers');
+  const ids = await page.$$eval('#robot-list > li input[type="text"]', (inputs) => inputs.map((input) => input.value));
+  // Block the start of the robot now second in the request (marker 3).
+  await page.check('input[name="tool"][value="obstacle"]');
+  await click_cell(page, 5, 4);
+  const exchange = await plan_with_click(page);
+  assert.equal(exchange.status, 422, JSON.stringify(exchange.body));
+  assert.ok(exchange.body.errors.some((error) => error.path.startsWith('/robots/1')), JSON.stringify(exchange.body));
+  await page.locator('#error-banner:not([hidden])').waitFor();
+  const banner = await page.locator('#error-banner').textContent();
+  assert.match(banner, new RegExp(`Robot 3 \\(${ids[1]}\\), start cell: `), `the banner names the robot by its marker: ${banner}`);
+  assert.doesNotMatch(banner, /\/robots\//);
+  const entry = page.locator('#robot-list > li').nth(1);
+  assert.match(await entry.locator('.field-error').first().textContent(), /^Robot 3 .*Move the robot to a free cell/);
+  await screenshot(page, 'viewer-error-names-marker.png');
+  await click_cell(page, 5, 4);
+  await page.check('input[name="tool"][value="inspect"]');
+});
+
 test('undo restores a removed robot with its id and colour, and redo removes it again', async () => {
   await page.selectOption('#example-select', 'tiny-10-2.json');
   await page.waitForFunction(() => document.getElementById('plan-canvas').dataset.rows === '10');
@@ -658,7 +717,8 @@ test('undo restores a removed robot with its id and colour, and redo removes it 
     page.$$eval('#robot-list > li', (entries) =>
       entries.map((entry) => ({ id: entry.querySelector('input[type="text"]').value, colour: entry.querySelector('.swatch').style.background })),
     );
-  assert.equal(await page.locator('#undo-button').isDisabled(), true, 'nothing to undo after loading');
+  // Loading the example is asynchronous (a fetch); a fresh history disables Undo.
+  await page.waitForFunction(() => document.getElementById('undo-button').disabled);
   const before = await robots();
   await page.click('#robot-list > li .remove-robot');
   assert.equal((await robots()).length, before.length - 1);
@@ -900,6 +960,74 @@ test('large maps plan and draw: 128x128 with 16 robots, then 512x512', async (t)
   await check_sub_area_colours(page, big.body);
   await screenshot(page, 'viewer-512-areas.png');
   await page.check('#show-paths');
+});
+
+// gridsweep_plans_total{outcome="cancelled"} of /metrics.
+async function cancelled_count() {
+  const text = await (await fetch(`${server.base_url}/metrics`)).text();
+  const line = text.split('\n').find((entry) => entry.startsWith('gridsweep_plans_total{outcome="cancelled"}'));
+  return line ? Number(line.split(' ').pop()) : 0;
+}
+
+test('an async plan shows that it is running and for how long, and Cancel stops it', async () => {
+  await page.selectOption('#example-select', 'blocks-128-16.json');
+  await page.waitForFunction(() => document.getElementById('plan-canvas').dataset.rows === '128');
+  await page.selectOption('#partitioner-select', 'darp');
+  await page.fill('#budget-input', '120');
+  await page.locator('#budget-input').blur();
+  const cancelled_before = await cancelled_count();
+  const [posted] = await Promise.all([
+    page.waitForResponse((r) => r.url().endsWith('/v1/plans') && r.request().method() === 'POST'),
+    page.click('#plan-button'),
+  ]);
+  assert.equal(posted.status(), 202);
+  assert.equal(posted.request().postDataJSON().options.timeout_ms, 120000, 'the budget goes out in milliseconds');
+  const { id } = await posted.json();
+  // The progress line names the plan, its state and the seconds it has run.
+  await page.waitForFunction(() => {
+    const text = document.getElementById('plan-progress-text').textContent;
+    const seconds = Number(/· ([0-9.]+) s/.exec(text)?.[1]);
+    return /running/.test(text) && seconds >= 1.5;
+  });
+  const progress = await page.locator('#plan-progress-text').textContent();
+  assert.match(progress, new RegExp(`^Plan ${id}: running · [0-9.]+ s \\(budget 120\\.0 s\\)$`));
+  assert.equal(await page.locator('#plan-button').isDisabled(), true, 'one plan at a time');
+  await screenshot(page, 'viewer-async-running.png');
+
+  const [deleted] = await Promise.all([
+    page.waitForResponse((r) => r.url().endsWith(`/v1/plans/${id}`) && r.request().method() === 'DELETE'),
+    page.click('#cancel-button'),
+  ]);
+  assert.equal(deleted.status(), 204);
+  await page.locator('#plan-progress').waitFor({ state: 'hidden' });
+  await page.waitForFunction(() => /cancelled after/.test(document.getElementById('status').textContent));
+  assert.match(await page.locator('#metrics').textContent(), /Plan the map/, 'no plan is drawn');
+  assert.equal(await page.locator('#plan-button').isDisabled(), false);
+  await screenshot(page, 'viewer-async-cancelled.png');
+  // The server stopped the planner (the plan ends as cancelled in its
+  // figures, long before its budget) and keeps no record of it.
+  assert.equal((await fetch(`${server.base_url}/v1/plans/${id}`)).status, 404);
+  for (let waited = 0; (await cancelled_count()) === cancelled_before; waited += 100) {
+    assert.ok(waited < 20000, 'the cancelled plan stops within 20 s');
+    await sleep(100);
+  }
+  const list = await (await fetch(`${server.base_url}/v1/plans?limit=50`)).json();
+  assert.ok(!list.plans.some((plan) => plan.id === id), 'the cancelled plan is not listed');
+});
+
+test('a plan that misses its time budget says so and what to do', async () => {
+  await page.fill('#budget-input', '0.2');
+  await page.locator('#budget-input').blur();
+  const exchange = await plan_with_click(page);
+  assert.equal(exchange.status, 504, JSON.stringify(exchange.body));
+  await page.locator('#error-banner:not([hidden])').waitFor();
+  const banner = await page.locator('#error-banner').textContent();
+  assert.ok(banner.includes(exchange.body.detail), `the server's sentence is shown: ${banner}`);
+  assert.match(banner, /time budget/i, 'the banner says what to change');
+  await screenshot(page, 'viewer-budget-missed.png');
+  await page.fill('#budget-input', '');
+  await page.locator('#budget-input').blur();
+  await page.selectOption('#partitioner-select', 'rpep');
 });
 
 test('an unknown plan id shows the API\'s 404 over an example map', async () => {
