@@ -9,7 +9,7 @@ import { wire_canvas } from './editor.js';
 import { download, export_plan, load_example, load_examples, load_file, load_map_files } from './files.js';
 import { after_world_edit, set_robot_motion } from './form.js';
 import { el, hide_errors, renderer, set_status, show_error, state } from './page.js';
-import { set_time, start_playback, stop_playback } from './playback.js';
+import { set_time, slider_time, start_playback, stop_playback } from './playback.js';
 import { cancel_plan, plan } from './planning.js';
 import { open_stored_plan, refresh_recent } from './recent.js';
 import { after_edit, step_history } from './scene.js';
@@ -52,6 +52,7 @@ function wire_controls() {
   option_input('k1-input', 'k1', Number);
   option_input('k2-input', 'k2', Number);
   option_input('supplemental-input', 'supplemental_paths', Number);
+  option_input('turn-cost-input', 'turn_cost', Number);
   // The budget is typed in seconds and sent as options.timeout_ms; a value
   // that is not a number goes as typed, for the server to name.
   option_input('budget-input', 'timeout_ms', (text) => {
@@ -103,7 +104,7 @@ function wire_controls() {
   });
   el('time-slider').addEventListener('input', (event) => {
     stop_playback();
-    set_time(Number(event.target.value));
+    set_time(slider_time(Number(event.target.value)));
   });
   el('play-button').addEventListener('click', () => (state.playing ? stop_playback() : start_playback()));
   el('speed-select').addEventListener('change', () => {
@@ -167,7 +168,21 @@ async function route() {
   if (first) await load_example(first.value, { keep_errors: Boolean(id) });
 }
 
+// The options' help, as a list a phone can read too (a title shows only
+// on hover).
+function write_options_help() {
+  const list = el('options-help');
+  for (const label of document.querySelectorAll('fieldset.group label[title]')) {
+    const term = document.createElement('dt');
+    term.textContent = label.textContent.trim();
+    const meaning = document.createElement('dd');
+    meaning.textContent = label.title;
+    list.append(term, meaning);
+  }
+}
+
 async function main() {
+  write_options_help();
   wire_canvas();
   wire_controls();
   await load_examples();

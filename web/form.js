@@ -13,6 +13,7 @@ export function sync_form() {
   el('k1-input').value = model.options.k1 ?? '';
   el('k2-input').value = model.options.k2 ?? '';
   el('supplemental-input').value = model.options.supplemental_paths ?? '';
+  el('turn-cost-input').value = model.options.turn_cost ?? '';
   const budget_ms = model.options.timeout_ms;
   el('budget-input').value = typeof budget_ms === 'number' ? budget_ms / 1000 : budget_ms ?? '';
   sync_world_form();

@@ -7,6 +7,7 @@
 // is drawn unless the map changed meanwhile.
 
 import { ApiError, delete_plan, get_plan, post_plan_async } from './api.js';
+import { plan_summary_text } from './figures.js';
 import { render_robot_list, sync_form } from './form.js';
 import { el, format_number, hide_errors, set_status, show_error, state } from './page.js';
 import { stop_playback } from './playback.js';
@@ -121,9 +122,7 @@ function draw_result(body) {
   }
   show_plan();
   if (body.id) history.replaceState(null, '', `?plan=${encodeURIComponent(body.id)}`);
-  const metrics = body.metrics ?? {};
-  const metres = typeof metrics.makespan_m === 'number' ? ` (${format_number(metrics.makespan_m, 2)} m)` : '';
-  set_status(`Planned: longest path ${metrics.llp} cells${metres}, llp/LB ${format_number(metrics.llp_ratio, 3)}.`);
+  set_status(`Planned: ${plan_summary_text(body)}.`);
 }
 
 export async function plan() {

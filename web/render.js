@@ -25,6 +25,7 @@ export class PlanRenderer {
     this.model_ = null;
     this.plan_ = null;
     this.time_ = 0;
+    this.steps_ = null; // per robot, or null: every robot at time_
     this.cursor_ = null;
     this.error_robots_ = new Set();
     this.show_paths_ = true;
@@ -47,7 +48,21 @@ export class PlanRenderer {
 
   set_time(step) {
     this.time_ = clamp(Math.floor(step), 0, this.last_step());
+    this.steps_ = null;
     this.draw();
+  }
+
+  // Each robot at its own step: a clock in seconds moves robots of
+  // different speeds by different numbers of cells (timeline.js).
+  set_steps(steps) {
+    this.steps_ = steps;
+    this.time_ = Math.max(0, ...steps);
+    this.draw();
+  }
+
+  step_of_(index, robot) {
+    const step = this.steps_ ? this.steps_[index] ?? 0 : this.time_;
+    return Math.min(step, robot.path.length - 1);
   }
 
   set_cursor(cell) {
@@ -302,7 +317,7 @@ export class PlanRenderer {
   }
 
   draw_plan_frame_(ctx) {
-    const finished = this.time_ >= this.last_step();
+    const finished = this.plan_.robots.every((robot, index) => this.step_of_(index, robot) >= robot.path.length - 1);
     if (!this.show_paths_) {
       this.plan_.robots.forEach((robot, index) => this.draw_start_(ctx, robot.start ?? robot.path[0], index));
     } else if (finished) {
@@ -316,12 +331,12 @@ export class PlanRenderer {
       ctx.lineWidth = this.line_width_() * 1.3;
       this.plan_.robots.forEach((robot, index) => {
         ctx.strokeStyle = css_rgb(path_rgb(this.colour_(index)));
-        this.trace_path_(ctx, robot.path, this.time_);
+        this.trace_path_(ctx, robot.path, this.step_of_(index, robot));
       });
     }
     this.plan_.robots.forEach((robot, index) => {
       if (robot.path.length === 0) return;
-      this.draw_robot_at_(ctx, robot.path[Math.min(this.time_, robot.path.length - 1)], index);
+      this.draw_robot_at_(ctx, robot.path[this.step_of_(index, robot)], index);
     });
   }
 }

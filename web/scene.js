@@ -4,7 +4,7 @@
 // other (only inside functions, never while the modules load).
 
 import { coverage_grid } from './world.js';
-import { render_metrics, render_robot_table } from './figures.js';
+import { plan_summary_text, render_metrics, render_robot_table } from './figures.js';
 import { render_robot_list, sync_form } from './form.js';
 import { show_hover } from './editor.js';
 import { el, renderer, set_status, state } from './page.js';
@@ -26,11 +26,9 @@ export function set_model(model, plan) {
 export function show_plan() {
   const response = state.plan?.response ?? null;
   renderer.set_scene(state.model, response);
-  state.time = renderer.last_step();
-  renderer.set_time(state.time);
+  sync_playback();
   render_metrics();
   render_robot_table();
-  sync_playback();
   el('save-plan-button').disabled = !state.plan;
   sync_history_buttons();
   sync_exports();
@@ -95,8 +93,8 @@ export function after_edit({ robots_changed = false } = {}) {
 
 function describe_canvas() {
   const { model } = state;
-  const metrics = state.plan?.response?.metrics;
-  const plan_text = metrics ? `, planned: longest path ${metrics.llp} cells` : ', not planned yet';
+  const response = state.plan?.response;
+  const plan_text = response ? `, planned: ${plan_summary_text(response)}` : ', not planned yet';
   el('plan-canvas').setAttribute('aria-label', `Map of ${model.rows} by ${model.cols} cells with ${model.robots.length} robots${plan_text}.`);
 }
 

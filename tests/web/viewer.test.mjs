@@ -145,13 +145,17 @@ async function cell_pixel(target, r, c, fx = 0.12, fy = 0.12) {
   );
 }
 
+// The canvas is scrolled into view first: a click on a control lower in
+// the panel (a robot's remove button) may have scrolled it away.
 async function click_cell(target, r, c) {
+  await target.locator('#plan-canvas').scrollIntoViewIfNeeded();
   const { rows, cols } = await canvas_size(target);
   const box = await target.locator('#plan-canvas').boundingBox();
   await target.mouse.click(box.x + ((c + 0.5) * box.width) / cols, box.y + ((r + 0.5) * box.height) / rows);
 }
 
 async function hover_cell(target, r, c) {
+  await target.locator('#plan-canvas').scrollIntoViewIfNeeded();
   const { rows, cols } = await canvas_size(target);
   const box = await target.locator('#plan-canvas').boundingBox();
   await target.mouse.move(box.x + ((c + 0.5) * box.width) / cols, box.y + ((r + 0.5) * box.height) / rows);
@@ -350,6 +354,14 @@ test('the page opens with an example loaded and the first click plans it', async
   assert.equal(await metric(page, 'free_cells'), String(metrics.free_cells));
   assert.equal(await metric(page, 'llp_ratio'), (metrics.llp / metrics.lower_bound).toFixed(3));
   assert.ok(await page.locator('#metrics tr[data-metric="total_ms"]').count(), 'planning ms is shown');
+  // Every figure and option has a short help, and a cells map reads in cells.
+  const untitled = await page.$$eval('#metrics tr', (rows) => rows.filter((row) => !row.title).map((row) => row.dataset.metric));
+  assert.deepEqual(untitled, [], 'every figure has a help');
+  assert.match(await page.locator('#metrics tr[data-metric="llp"] th').textContent(), /\(cells\)/);
+  assert.match(await page.locator('#metrics tr[data-metric="lower_bound"]').getAttribute('title'), /no plan/);
+  const bare_options = await page.$$eval('fieldset.group .option-grid > label', (labels) => labels.filter((label) => !label.title).map((label) => label.textContent));
+  assert.deepEqual(bare_options, [], 'every option has a help');
+  assert.ok((await page.locator('#options-help dt').count()) >= 6, 'the options\' help is also a list');
 
   const rows = page.locator('#robot-table tbody tr');
   assert.equal(await rows.count(), exchange.body.robots.length);
@@ -819,7 +831,7 @@ test('a PGM + YAML pair loads, and its plan is drawn on the coverage grid', asyn
   assert.equal(await metric(page, 'area_m2'), body.metrics.area_m2.toFixed(2));
   assert.equal(await metric(page, 'lower_bound_m'), body.metrics.lower_bound_m.toFixed(2));
   const first_row = await page.locator('#robot-table tbody tr').first().locator('td[data-figure]').allTextContents();
-  assert.deepEqual(first_row, [body.robots[0].path_length_m.toFixed(2), body.robots[0].estimated_duration_s.toFixed(2)]);
+  assert.deepEqual(first_row, [body.robots[0].path_length_m.toFixed(2), body.robots[0].estimated_duration_s.toFixed(1)]);
   shared.pgm = body;
   await screenshot(page, 'viewer-pgm-plan.png');
 });
@@ -885,6 +897,72 @@ test('a request file with map.occupancy loads with its rows flipped and plans as
   assert.deepEqual(exchange.body.robots[0].start, [0, 4]);
   await wait_for_metric(page, 'makespan_m', exchange.body.metrics.makespan_m.toFixed(2));
   assert.deepEqual(await canvas_size(page), { rows: 3, cols: 5 });
+});
+
+test('a plan in metres reads in metres and seconds, its slider runs in seconds and the slowest robot finishes last', async () => {
+  // 20x10 free pixels of 10 cm; cells of 20 cm make a 5x10 coverage grid.
+  // Both robots plan at the same speed (speed 1), so their speeds in m/s
+  // change their durations and not the plan.
+  const width = 20;
+  const height = 10;
+  const map = { occupancy: { width, height, resolution: 0.1, origin: [0, 0, 0], data: Array(width * height).fill(0) }, coverage_cell_m: 0.2 };
+  const plan_with_speeds = async (speeds) => {
+    const robots = [
+      { id: 'left', position: { x: 0.1, y: 0.5 }, speed: 1, speed_m_per_s: speeds[0] },
+      { id: 'right', position: { x: 1.9, y: 0.5 }, speed: 1, speed_m_per_s: speeds[1] },
+    ];
+    const file = path.join(kArtifacts, 'speeds-request.json');
+    fs.writeFileSync(file, JSON.stringify({ map, robots, options: { unreachable: 'ignore' } }));
+    await page.setInputFiles('#load-file', file);
+    await page.waitForFunction(() => document.getElementById('plan-canvas').dataset.rows === '10');
+    const exchange = await plan_with_click(page);
+    assert.equal(exchange.status, 200, JSON.stringify(exchange.body));
+    return exchange.body;
+  };
+  const even = await plan_with_speeds([0.5, 0.5]);
+  const lengths = even.robots.map((robot) => robot.path.length);
+  // The robot with the shorter path (or the first, on a tie) is made slow.
+  const slow = lengths[0] <= lengths[1] ? 0 : 1;
+  const fast = 1 - slow;
+  const speeds = slow === 0 ? [0.1, 0.5] : [0.5, 0.1];
+  const body = await plan_with_speeds(speeds);
+  assert.deepEqual(body.assignment, even.assignment, 'the speeds in m/s leave the plan unchanged');
+  const durations = body.robots.map((robot, i) => ((robot.path.length - 1) * 0.2) / speeds[i]);
+  body.robots.forEach((robot, i) => assert.ok(Math.abs(robot.estimated_duration_s - durations[i]) < 1e-6, `${robot.id}'s duration`));
+  const makespan = Math.max(...durations);
+  assert.equal(durations.indexOf(makespan), slow);
+
+  // One unit system: metres and seconds, no figure in cells.
+  await wait_for_metric(page, 'makespan_s', makespan.toFixed(1));
+  for (const key of ['llp', 'lower_bound', 'total_length', 'makespan_time']) {
+    assert.equal(await page.locator(`#metrics tr[data-metric="${key}"]`).count(), 0, `no ${key} in cells`);
+  }
+  assert.match(await page.locator('#metrics tr[data-metric="makespan_m"] th').textContent(), /\(m\)/);
+  assert.equal(await metric(page, 'total_length_m'), body.robots.reduce((total, robot) => total + robot.path_length_m, 0).toFixed(2));
+  assert.equal(await page.locator('#length-head').isHidden(), true, 'no length in cells in the robot table');
+  assert.match(await page.locator('#status').textContent(), new RegExp(`makespan ${makespan.toFixed(1)} s`));
+
+  // Finishes last by duration: the slow robot, though its path is not longer.
+  const rows = page.locator('#robot-table tbody tr');
+  assert.match(await rows.nth(slow).locator('.robot-state').textContent(), /finishes last/);
+  assert.match(await rows.nth(fast).locator('.robot-state').textContent(), /^done$/);
+  // On a tie in cells only the durations tell the robots apart.
+  console.log(`speeds: slow robot ${body.robots[slow].id} path ${lengths[slow]} cells, fast ${lengths[fast]} cells`);
+
+  // The slider in seconds: at 2 s the fast robot has gone 5 cells, the slow one 1.
+  const slider = page.locator('#time-slider');
+  assert.equal(await slider.getAttribute('max'), String(Math.ceil(makespan * 10 - 1e-9)));
+  assert.equal(await page.locator('#time-label').textContent(), `${makespan.toFixed(1)} s / ${makespan.toFixed(1)} s`);
+  await slider.fill('20');
+  assert.equal(await page.locator('#time-label').textContent(), `2.0 s / ${makespan.toFixed(1)} s`);
+  for (const [robot, step] of [[fast, 5], [slow, 1]]) {
+    const [r, c] = body.robots[robot].path[step];
+    assert.deepEqual(await cell_pixel(page, r, c, 0.5, 0.5), [255, 255, 255], `robot ${body.robots[robot].id} is on [${r},${c}] at 2 s`);
+  }
+  assert.match(await rows.nth(slow).locator('.robot-state').textContent(), /sweeping/);
+  await screenshot(page, 'viewer-seconds-slider.png');
+  await slider.fill(await slider.getAttribute('max'));
+  assert.match(await rows.nth(slow).locator('.robot-state').textContent(), /finishes last/);
 });
 
 // 512x512 cells, 16 walled rooms of 32x32 with a pillar each and a robot
