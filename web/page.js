@@ -84,7 +84,10 @@ export function show_error(error, what = 'The request was not planned') {
 export function make_swatch(index) {
   const swatch = document.createElement('span');
   swatch.className = 'swatch';
-  swatch.style.background = css_rgb(area_rgb(state.model?.colour_of ? state.model.colour_of(index) : index));
+  const rgb = area_rgb(state.model?.colour_of ? state.model.colour_of(index) : index);
+  swatch.style.background = css_rgb(rgb);
+  // The number stays readable on the palette's darker colours.
+  if (0.2126 * rgb[0] + 0.7152 * rgb[1] + 0.0722 * rgb[2] < 140) swatch.style.color = '#ffffff';
   swatch.setAttribute('aria-hidden', 'true');
   // The marker's number, as the canvas draws it on the robot's start.
   if (state.model?.marker_of) swatch.textContent = String(state.model.marker_of(index));

@@ -11,7 +11,7 @@ import { plan_summary_text } from './figures.js';
 import { render_robot_list, sync_form } from './form.js';
 import { el, format_number, hide_errors, set_status, show_error, state } from './page.js';
 import { stop_playback } from './playback.js';
-import { refresh_recent } from './recent.js';
+import { refresh_recent, remember_plan_name } from './recent.js';
 import { adopt_coverage_grid, show_plan } from './scene.js';
 
 const kPollMs = 400;
@@ -115,6 +115,7 @@ export function cancel_plan() {
 
 function draw_result(body) {
   adopt_coverage_grid(state.model, body);
+  remember_plan_name(body.id, body, state.model);
   state.plan = { id: body.id ?? null, response: body };
   if (state.model.world) {
     sync_form();

@@ -5,11 +5,73 @@ import { ApiError, get_plan, list_plans } from './api.js';
 import { PlanRequestModel, RequestError } from './model.js';
 import { MapFileError } from './world.js';
 import { mark_other_in_select } from './files.js';
-import { el, hide_errors, set_status, show_error, state } from './page.js';
+import { el, format_number, hide_errors, set_status, show_error, state } from './page.js';
 import { adopt_coverage_grid, set_model } from './scene.js';
 
 const kRecentLimit = 10;
 const kPollMs = 700;
+const kNamesKey = 'gridsweep.plan-names';
+const kMaxNames = 200;
+
+// The list of plans carries no map, so the page keeps the name and size of
+// the maps it planned in localStorage, by plan id. A plan made elsewhere is
+// named by its figures.
+function read_names() {
+  try {
+    return JSON.parse(localStorage.getItem(kNamesKey) ?? '{}') ?? {};
+  } catch {
+    return {};
+  }
+}
+
+function map_size(response, model) {
+  const frame = response.map_frame;
+  if (frame) {
+    const metres = (cells) => format_number(cells * frame.coverage_cell_m, 1);
+    return `${metres(frame.cols)}×${metres(frame.rows)} m`;
+  }
+  return `${model.rows}×${model.cols} cells`;
+}
+
+// The select names the map on show: an example's title, a file's name, a
+// stored plan.
+function map_name() {
+  const select = el('example-select');
+  return select.selectedOptions[0]?.textContent?.trim() || 'Map';
+}
+
+export function remember_plan_name(id, response, model) {
+  if (!id) return;
+  const names = read_names();
+  names[id] = { map: map_name(), size: map_size(response, model) };
+  const ids = Object.keys(names);
+  for (const old of ids.slice(0, Math.max(0, ids.length - kMaxNames))) delete names[old];
+  try {
+    localStorage.setItem(kNamesKey, JSON.stringify(names));
+  } catch {
+    // Storage may be full or disabled: the list then names plans by figures.
+  }
+}
+
+function plan_title(item, names) {
+  const known = names[item.id];
+  if (known) return `${known.map}, ${known.size}`;
+  const cells = summary_figure(item, 'free_cells');
+  return cells !== undefined ? `Plan of ${cells} cells` : `Plan ${String(item.id).slice(0, 8)}`;
+}
+
+// The entry of the plan on show is marked (and named so to screen readers).
+export function mark_open_plan() {
+  const open = state.plan?.id ?? null;
+  for (const entry of el('recent-plans').children) {
+    const is_open = open !== null && entry.dataset.id === open;
+    entry.classList.toggle('open', is_open);
+    const link = entry.querySelector('a');
+    if (!link) continue;
+    if (is_open) link.setAttribute('aria-current', 'true');
+    else link.removeAttribute('aria-current');
+  }
+}
 
 export async function open_stored_plan(id) {
   const token = ++state.open_token;
@@ -24,6 +86,7 @@ export async function open_stored_plan(id) {
       if (record.status === 'done' && record.result) {
         adopt_coverage_grid(model, record.result);
         set_model(model, { id: record.id ?? id, response: record.result });
+        mark_open_plan();
         set_status(`Stored plan ${id}, submitted ${record.submitted_at ?? ''}.`);
         return true;
       }
@@ -77,17 +140,20 @@ export async function refresh_recent() {
     entry.textContent = 'No plans yet.';
     list.appendChild(entry);
   }
+  const names = read_names();
   for (const item of plans) {
     const entry = document.createElement('li');
+    entry.dataset.id = item.id;
     const link = document.createElement('a');
     link.href = `?plan=${encodeURIComponent(item.id)}`;
-    link.textContent = String(item.id);
+    link.textContent = plan_title(item, names);
+    link.title = `Plan ${item.id}`;
     link.addEventListener('click', (event) => {
       event.preventDefault();
       history.pushState(null, '', link.href);
       open_stored_plan(item.id);
     });
-    const details = [item.status];
+    const details = [item.status, String(item.id).slice(0, 8)];
     const llp = summary_figure(item, 'llp');
     if (llp !== undefined) details.push(`llp ${llp}`);
     const ratio = summary_figure(item, 'llp_ratio');
@@ -104,7 +170,11 @@ export async function refresh_recent() {
       when.dateTime = item.submitted_at;
       when.textContent = new Date(item.submitted_at).toLocaleString();
     }
-    entry.append(link, meta, when);
+    const badge = document.createElement('span');
+    badge.className = 'open-badge';
+    badge.textContent = 'on show';
+    entry.append(link, badge, meta, when);
     list.appendChild(entry);
   }
+  mark_open_plan();
 }

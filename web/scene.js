@@ -9,6 +9,7 @@ import { render_robot_list, sync_form } from './form.js';
 import { show_hover } from './editor.js';
 import { el, renderer, set_status, state } from './page.js';
 import { stop_playback, sync_playback } from './playback.js';
+import { mark_open_plan } from './recent.js';
 
 export function set_model(model, plan) {
   stop_playback();
@@ -33,6 +34,7 @@ export function show_plan() {
   sync_history_buttons();
   sync_exports();
   describe_canvas();
+  mark_open_plan();
 }
 
 // Exports render a stored plan, so they need the plan's id.

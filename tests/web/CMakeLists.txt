@@ -13,6 +13,11 @@ add_test(NAME web.world
   COMMAND ${GRIDSWEEP_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/world.test.mjs
           --web-dir ${PROJECT_SOURCE_DIR}/web)
 set_tests_properties(web.world PROPERTIES LABELS web TIMEOUT 60)
+# The robots' palette (web/colors.js), for many robots and colour-blind eyes.
+add_test(NAME web.colors
+  COMMAND ${GRIDSWEEP_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/colors.test.mjs
+          --web-dir ${PROJECT_SOURCE_DIR}/web)
+set_tests_properties(web.colors PROPERTIES LABELS web TIMEOUT 60)
 
 if(NOT TARGET gridsweep)
   message(STATUS "tests/web: no gridsweep binary in this build, the browser tests are left out")

@@ -362,6 +362,10 @@ test('the page opens with an example loaded and the first click plans it', async
   const bare_options = await page.$$eval('fieldset.group .option-grid > label', (labels) => labels.filter((label) => !label.title).map((label) => label.textContent));
   assert.deepEqual(bare_options, [], 'every option has a help');
   assert.ok((await page.locator('#options-help dt').count()) >= 6, 'the options\' help is also a list');
+  const legend = (await page.locator('.legend').textContent()).replace(/\s+/g, ' ');
+  for (const mark of [/Start/, /Position at the time shown/, /arrows in its direction/]) assert.match(legend, mark, 'the legend names the marks');
+  // The robot list's numbers are the markers' numbers.
+  assert.deepEqual(await page.$$eval('#robot-list .swatch', (swatches) => swatches.map((swatch) => swatch.textContent)), exchange.body.robots.map((_, i) => String(i + 1)));
 
   const rows = page.locator('#robot-table tbody tr');
   assert.equal(await rows.count(), exchange.body.robots.length);
@@ -464,11 +468,23 @@ test('/?plan=ID opens the stored plan and the recent list links to it', async ()
   await check_sub_area_colours(viewer, stored.result);
   await viewer.waitForSelector(`#recent-plans a[href="?plan=${id}"]`);
   await viewer.waitForSelector(`#recent-plans a[href="?plan=${shared.first.id}"]`);
+  // Plans are named by their map and size, and the one on show is marked.
+  const example = await viewer.locator('#example-select option:not([data-stored])').first().textContent();
+  const entry = (plan_id) => viewer.locator(`#recent-plans li[data-id="${plan_id}"]`);
+  assert.equal(await entry(id).locator('a').textContent(), `${example}, 40×40 cells`);
+  const marked = async (plan_id) =>
+    Boolean((await entry(plan_id).getAttribute('class'))?.includes('open')) && (await entry(plan_id).locator('a').getAttribute('aria-current')) === 'true';
+  await viewer.waitForFunction((plan_id) => document.querySelector(`#recent-plans li[data-id="${plan_id}"]`)?.classList.contains('open'), id);
+  assert.equal(await marked(id), true, 'the plan on show is marked');
+  assert.equal(await marked(shared.first.id), false);
+  assert.match(await entry(id).textContent(), /on show/);
   await screenshot(viewer, 'viewer-stored-plan.png');
 
   await viewer.click(`#recent-plans a[href="?plan=${shared.first.id}"]`);
   await wait_for_metric(viewer, 'free_cells', shared.first.metrics.free_cells);
   assert.ok(viewer.url().endsWith(`?plan=${shared.first.id}`));
+  assert.equal(await marked(shared.first.id), true, 'the mark follows the plan opened');
+  assert.equal(await marked(id), false);
   await viewer.close();
 });
 
