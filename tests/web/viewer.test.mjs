@@ -32,9 +32,10 @@ const kSkip = 77;
 // Chromium logs every non-2xx fetch as a console error; the tests that ask
 // for an error on purpose expect exactly their lines: a 422 for a robot on
 // an obstacle and one for a robot on a blocked coverage cell, a 404 for an
-// unknown plan, a 400 for a refused export.
+// unknown plan, a 400 for a refused export, and a third 422 for a robot on
+// an obstacle after another's removal.
 const kExpectedErrors = [
-  [/Failed to load resource: the server responded with a status of 422/, 2],
+  [/Failed to load resource: the server responded with a status of 422/, 3],
   [/Failed to load resource: the server responded with a status of 404/, 1],
   [/Failed to load resource: the server responded with a status of 400/, 1],
 ];
@@ -144,13 +145,17 @@ async function cell_pixel(target, r, c, fx = 0.12, fy = 0.12) {
   );
 }
 
+// The canvas is scrolled into view first: a click on a control lower in
+// the panel (a robot's remove button) may have scrolled it away.
 async function click_cell(target, r, c) {
+  await target.locator('#plan-canvas').scrollIntoViewIfNeeded();
   const { rows, cols } = await canvas_size(target);
   const box = await target.locator('#plan-canvas').boundingBox();
   await target.mouse.click(box.x + ((c + 0.5) * box.width) / cols, box.y + ((r + 0.5) * box.height) / rows);
 }
 
 async function hover_cell(target, r, c) {
+  await target.locator('#plan-canvas').scrollIntoViewIfNeeded();
   const { rows, cols } = await canvas_size(target);
   const box = await target.locator('#plan-canvas').boundingBox();
   await target.mouse.move(box.x + ((c + 0.5) * box.width) / cols, box.y + ((r + 0.5) * box.height) / rows);
@@ -160,13 +165,36 @@ async function metric(target, key) {
   return target.locator(`#metrics tr[data-metric="${key}"] td`).textContent();
 }
 
-// Clicks the plan button and returns the POST /v1/plans exchange.
+// The record of a plan once it is done or failed, read by the test itself.
+async function settled_record(id) {
+  for (let waited = 0; waited < 120000; waited += 100) {
+    const record = await (await fetch(`${server.base_url}/v1/plans/${encodeURIComponent(id)}`)).json();
+    if (record.status === 'done' || record.status === 'failed') return record;
+    await sleep(100);
+  }
+  throw new Error(`plan ${id} did not finish`);
+}
+
+// Clicks the plan button and returns the exchange as a synchronous POST
+// would have answered it: the page plans with `Prefer: respond-async`, so a
+// 202 is followed to the plan's record (200 and the plan when done, the
+// problem and its status when failed) and to the page's drawing of it. A
+// request refused at once is the POST's own answer.
 async function plan_with_click(target) {
   const [response] = await Promise.all([
     target.waitForResponse((r) => r.url().endsWith('/v1/plans') && r.request().method() === 'POST'),
     target.click('#plan-button'),
   ]);
-  return { status: response.status(), body: await response.json(), request: response.request().postDataJSON() };
+  const request = response.request().postDataJSON();
+  assert.equal(response.request().headers().prefer, 'respond-async', 'the page plans asynchronously');
+  const answer = await response.json();
+  if (response.status() !== 202) return { status: response.status(), body: answer, request };
+  assert.equal(response.headers()['preference-applied'], 'respond-async');
+  assert.ok(response.headers().location?.endsWith(`/v1/plans/${answer.id}`), `Location names the plan: ${response.headers().location}`);
+  const record = await settled_record(answer.id);
+  await target.waitForFunction(() => !document.getElementById('plan-button').hasAttribute('aria-busy'));
+  if (record.status === 'done') return { status: 200, body: record.result, request };
+  return { status: record.error.status, body: record.error, request };
 }
 
 async function wait_for_metric(target, key, expected) {
@@ -326,6 +354,18 @@ test('the page opens with an example loaded and the first click plans it', async
   assert.equal(await metric(page, 'free_cells'), String(metrics.free_cells));
   assert.equal(await metric(page, 'llp_ratio'), (metrics.llp / metrics.lower_bound).toFixed(3));
   assert.ok(await page.locator('#metrics tr[data-metric="total_ms"]').count(), 'planning ms is shown');
+  // Every figure and option has a short help, and a cells map reads in cells.
+  const untitled = await page.$$eval('#metrics tr', (rows) => rows.filter((row) => !row.title).map((row) => row.dataset.metric));
+  assert.deepEqual(untitled, [], 'every figure has a help');
+  assert.match(await page.locator('#metrics tr[data-metric="llp"] th').textContent(), /\(cells\)/);
+  assert.match(await page.locator('#metrics tr[data-metric="lower_bound"]').getAttribute('title'), /no plan/);
+  const bare_options = await page.$$eval('fieldset.group .option-grid > label', (labels) => labels.filter((label) => !label.title).map((label) => label.textContent));
+  assert.deepEqual(bare_options, [], 'every option has a help');
+  assert.ok((await page.locator('#options-help dt').count()) >= 6, 'the options\' help is also a list');
+  const legend = (await page.locator('.legend').textContent()).replace(/\s+/g, ' ');
+  for (const mark of [/Start/, /Position at the time shown/, /arrows in its direction/]) assert.match(legend, mark, 'the legend names the marks');
+  // The robot list's numbers are the markers' numbers.
+  assert.deepEqual(await page.$$eval('#robot-list .swatch', (swatches) => swatches.map((swatch) => swatch.textContent)), exchange.body.robots.map((_, i) => String(i + 1)));
 
   const rows = page.locator('#robot-table tbody tr');
   assert.equal(await rows.count(), exchange.body.robots.length);
@@ -356,9 +396,10 @@ test('a refused export shows the API\'s problem', async () => {
   assert.equal(exchange.status(), 400);
   const problem = await exchange.json();
   await page.locator('#error-banner:not([hidden])').waitFor();
-  assert.ok((await page.locator('#error-banner').textContent()).includes(problem.detail), 'the problem\'s sentence is shown');
   const at_input = problem.errors?.find((error) => error.path === '/query/max_nodes');
   assert.ok(at_input, `the problem names the query parameter: ${JSON.stringify(problem)}`);
+  const banner = await page.locator('#error-banner').textContent();
+  assert.ok(banner.includes(`VDA 5050 base nodes: ${at_input.message}`), `the banner names the field by its label: ${banner}`);
   assert.ok((await page.locator('#max-nodes-input + .field-error').textContent()).includes(at_input.message), 'its message sits by the input');
   await screenshot(page, 'viewer-export-refused.png');
   await page.fill('#max-nodes-input', '');
@@ -427,11 +468,23 @@ test('/?plan=ID opens the stored plan and the recent list links to it', async ()
   await check_sub_area_colours(viewer, stored.result);
   await viewer.waitForSelector(`#recent-plans a[href="?plan=${id}"]`);
   await viewer.waitForSelector(`#recent-plans a[href="?plan=${shared.first.id}"]`);
+  // Plans are named by their map and size, and the one on show is marked.
+  const example = await viewer.locator('#example-select option:not([data-stored])').first().textContent();
+  const entry = (plan_id) => viewer.locator(`#recent-plans li[data-id="${plan_id}"]`);
+  assert.equal(await entry(id).locator('a').textContent(), `${example}, 40×40 cells`);
+  const marked = async (plan_id) =>
+    Boolean((await entry(plan_id).getAttribute('class'))?.includes('open')) && (await entry(plan_id).locator('a').getAttribute('aria-current')) === 'true';
+  await viewer.waitForFunction((plan_id) => document.querySelector(`#recent-plans li[data-id="${plan_id}"]`)?.classList.contains('open'), id);
+  assert.equal(await marked(id), true, 'the plan on show is marked');
+  assert.equal(await marked(shared.first.id), false);
+  assert.match(await entry(id).textContent(), /on show/);
   await screenshot(viewer, 'viewer-stored-plan.png');
 
   await viewer.click(`#recent-plans a[href="?plan=${shared.first.id}"]`);
   await wait_for_metric(viewer, 'free_cells', shared.first.metrics.free_cells);
   assert.ok(viewer.url().endsWith(`?plan=${shared.first.id}`));
+  assert.equal(await marked(shared.first.id), true, 'the mark follows the plan opened');
+  assert.equal(await marked(id), false);
   await viewer.close();
 });
 
@@ -446,8 +499,14 @@ test('an invalid edit shows the API\'s message next to the robot at fault', asyn
   const entry = page.locator('#robot-list > li').nth(1);
   await entry.locator('.field-error').first().waitFor();
   assert.ok((await entry.locator('.field-error').allTextContents()).some((text) => text.includes(at_fault.message)));
-  assert.ok((await page.locator('#error-banner').textContent()).includes(exchange.body.detail));
-  assert.equal(await page.locator('#robot-list > li').nth(0).locator('.field-error').count(), 0, 'robot 0 is not blamed');
+  // The robot is named as the page shows it (its marker, 2, and its id),
+  // never by the request's 0-based pointer, and the sentence says what to do.
+  const banner = await page.locator('#error-banner').textContent();
+  assert.ok(banner.includes(`Robot 2 (${robot.id}), start cell: ${at_fault.message}`), `the banner names the robot: ${banner}`);
+  assert.match(banner, /Move the robot to a free cell/);
+  assert.doesNotMatch(banner, /\/robots\//, 'no JSON Pointer in the banner');
+  assert.equal(await entry.locator('.swatch').textContent(), '2', 'the list shows the marker number');
+  assert.equal(await page.locator('#robot-list > li').nth(0).locator('.field-error').count(), 0, 'the first robot is not blamed');
   await screenshot(page, 'viewer-invalid.png');
   // Undo the edit so the next tests start from a valid map.
   await click_cell(page, robot.start[0], robot.start[1]);
@@ -651,6 +710,34 @@ test('removing a robot keeps the others\' ids and colours', async () => {
   assert.equal(added[2].colour, before[0].colour);
 });
 
+test('after a removal, errors name the robots by the markers they kept', async () => {
+  await page.selectOption('#example-select', 'tiny-10-2.json');
+  await page.waitForFunction(() => document.getElementById('plan-canvas').dataset.rows === '10');
+  await page.waitForFunction(() => document.getElementById('undo-button').disabled && document.getElementById('robot-list').children.length === 2);
+  await page.check('input[name="tool"][value="robot"]');
+  await click_cell(page, 5, 4);
+  const markers = () => page.$$eval('#robot-list > li .swatch', (swatches) => swatches.map((swatch) => swatch.textContent));
+  assert.deepEqual(await markers(), ['1', '2', '3']);
+  await page.click('#robot-list > li .remove-robot');
+  assert.deepEqual(await markers(), ['2', '3'], 'the robots left keep their marker numbers');
+  const ids = await page.$$eval('#robot-list > li input[type="text"]', (inputs) => inputs.map((input) => input.value));
+  // Block the start of the robot now second in the request (marker 3).
+  await page.check('input[name="tool"][value="obstacle"]');
+  await click_cell(page, 5, 4);
+  const exchange = await plan_with_click(page);
+  assert.equal(exchange.status, 422, JSON.stringify(exchange.body));
+  assert.ok(exchange.body.errors.some((error) => error.path.startsWith('/robots/1')), JSON.stringify(exchange.body));
+  await page.locator('#error-banner:not([hidden])').waitFor();
+  const banner = await page.locator('#error-banner').textContent();
+  assert.match(banner, new RegExp(`Robot 3 \\(${ids[1]}\\), start cell: `), `the banner names the robot by its marker: ${banner}`);
+  assert.doesNotMatch(banner, /\/robots\//);
+  const entry = page.locator('#robot-list > li').nth(1);
+  assert.match(await entry.locator('.field-error').first().textContent(), /^Robot 3 .*Move the robot to a free cell/);
+  await screenshot(page, 'viewer-error-names-marker.png');
+  await click_cell(page, 5, 4);
+  await page.check('input[name="tool"][value="inspect"]');
+});
+
 test('undo restores a removed robot with its id and colour, and redo removes it again', async () => {
   await page.selectOption('#example-select', 'tiny-10-2.json');
   await page.waitForFunction(() => document.getElementById('plan-canvas').dataset.rows === '10');
@@ -658,7 +745,8 @@ test('undo restores a removed robot with its id and colour, and redo removes it 
     page.$$eval('#robot-list > li', (entries) =>
       entries.map((entry) => ({ id: entry.querySelector('input[type="text"]').value, colour: entry.querySelector('.swatch').style.background })),
     );
-  assert.equal(await page.locator('#undo-button').isDisabled(), true, 'nothing to undo after loading');
+  // Loading the example is asynchronous (a fetch); a fresh history disables Undo.
+  await page.waitForFunction(() => document.getElementById('undo-button').disabled);
   const before = await robots();
   await page.click('#robot-list > li .remove-robot');
   assert.equal((await robots()).length, before.length - 1);
@@ -759,7 +847,7 @@ test('a PGM + YAML pair loads, and its plan is drawn on the coverage grid', asyn
   assert.equal(await metric(page, 'area_m2'), body.metrics.area_m2.toFixed(2));
   assert.equal(await metric(page, 'lower_bound_m'), body.metrics.lower_bound_m.toFixed(2));
   const first_row = await page.locator('#robot-table tbody tr').first().locator('td[data-figure]').allTextContents();
-  assert.deepEqual(first_row, [body.robots[0].path_length_m.toFixed(2), body.robots[0].estimated_duration_s.toFixed(2)]);
+  assert.deepEqual(first_row, [body.robots[0].path_length_m.toFixed(2), body.robots[0].estimated_duration_s.toFixed(1)]);
   shared.pgm = body;
   await screenshot(page, 'viewer-pgm-plan.png');
 });
@@ -825,6 +913,72 @@ test('a request file with map.occupancy loads with its rows flipped and plans as
   assert.deepEqual(exchange.body.robots[0].start, [0, 4]);
   await wait_for_metric(page, 'makespan_m', exchange.body.metrics.makespan_m.toFixed(2));
   assert.deepEqual(await canvas_size(page), { rows: 3, cols: 5 });
+});
+
+test('a plan in metres reads in metres and seconds, its slider runs in seconds and the slowest robot finishes last', async () => {
+  // 20x10 free pixels of 10 cm; cells of 20 cm make a 5x10 coverage grid.
+  // Both robots plan at the same speed (speed 1), so their speeds in m/s
+  // change their durations and not the plan.
+  const width = 20;
+  const height = 10;
+  const map = { occupancy: { width, height, resolution: 0.1, origin: [0, 0, 0], data: Array(width * height).fill(0) }, coverage_cell_m: 0.2 };
+  const plan_with_speeds = async (speeds) => {
+    const robots = [
+      { id: 'left', position: { x: 0.1, y: 0.5 }, speed: 1, speed_m_per_s: speeds[0] },
+      { id: 'right', position: { x: 1.9, y: 0.5 }, speed: 1, speed_m_per_s: speeds[1] },
+    ];
+    const file = path.join(kArtifacts, 'speeds-request.json');
+    fs.writeFileSync(file, JSON.stringify({ map, robots, options: { unreachable: 'ignore' } }));
+    await page.setInputFiles('#load-file', file);
+    await page.waitForFunction(() => document.getElementById('plan-canvas').dataset.rows === '10');
+    const exchange = await plan_with_click(page);
+    assert.equal(exchange.status, 200, JSON.stringify(exchange.body));
+    return exchange.body;
+  };
+  const even = await plan_with_speeds([0.5, 0.5]);
+  const lengths = even.robots.map((robot) => robot.path.length);
+  // The robot with the shorter path (or the first, on a tie) is made slow.
+  const slow = lengths[0] <= lengths[1] ? 0 : 1;
+  const fast = 1 - slow;
+  const speeds = slow === 0 ? [0.1, 0.5] : [0.5, 0.1];
+  const body = await plan_with_speeds(speeds);
+  assert.deepEqual(body.assignment, even.assignment, 'the speeds in m/s leave the plan unchanged');
+  const durations = body.robots.map((robot, i) => ((robot.path.length - 1) * 0.2) / speeds[i]);
+  body.robots.forEach((robot, i) => assert.ok(Math.abs(robot.estimated_duration_s - durations[i]) < 1e-6, `${robot.id}'s duration`));
+  const makespan = Math.max(...durations);
+  assert.equal(durations.indexOf(makespan), slow);
+
+  // One unit system: metres and seconds, no figure in cells.
+  await wait_for_metric(page, 'makespan_s', makespan.toFixed(1));
+  for (const key of ['llp', 'lower_bound', 'total_length', 'makespan_time']) {
+    assert.equal(await page.locator(`#metrics tr[data-metric="${key}"]`).count(), 0, `no ${key} in cells`);
+  }
+  assert.match(await page.locator('#metrics tr[data-metric="makespan_m"] th').textContent(), /\(m\)/);
+  assert.equal(await metric(page, 'total_length_m'), body.robots.reduce((total, robot) => total + robot.path_length_m, 0).toFixed(2));
+  assert.equal(await page.locator('#length-head').isHidden(), true, 'no length in cells in the robot table');
+  assert.match(await page.locator('#status').textContent(), new RegExp(`makespan ${makespan.toFixed(1)} s`));
+
+  // Finishes last by duration: the slow robot, though its path is not longer.
+  const rows = page.locator('#robot-table tbody tr');
+  assert.match(await rows.nth(slow).locator('.robot-state').textContent(), /finishes last/);
+  assert.match(await rows.nth(fast).locator('.robot-state').textContent(), /^done$/);
+  // On a tie in cells only the durations tell the robots apart.
+  console.log(`speeds: slow robot ${body.robots[slow].id} path ${lengths[slow]} cells, fast ${lengths[fast]} cells`);
+
+  // The slider in seconds: at 2 s the fast robot has gone 5 cells, the slow one 1.
+  const slider = page.locator('#time-slider');
+  assert.equal(await slider.getAttribute('max'), String(Math.ceil(makespan * 10 - 1e-9)));
+  assert.equal(await page.locator('#time-label').textContent(), `${makespan.toFixed(1)} s / ${makespan.toFixed(1)} s`);
+  await slider.fill('20');
+  assert.equal(await page.locator('#time-label').textContent(), `2.0 s / ${makespan.toFixed(1)} s`);
+  for (const [robot, step] of [[fast, 5], [slow, 1]]) {
+    const [r, c] = body.robots[robot].path[step];
+    assert.deepEqual(await cell_pixel(page, r, c, 0.5, 0.5), [255, 255, 255], `robot ${body.robots[robot].id} is on [${r},${c}] at 2 s`);
+  }
+  assert.match(await rows.nth(slow).locator('.robot-state').textContent(), /sweeping/);
+  await screenshot(page, 'viewer-seconds-slider.png');
+  await slider.fill(await slider.getAttribute('max'));
+  assert.match(await rows.nth(slow).locator('.robot-state').textContent(), /finishes last/);
 });
 
 // 512x512 cells, 16 walled rooms of 32x32 with a pillar each and a robot
@@ -900,6 +1054,74 @@ test('large maps plan and draw: 128x128 with 16 robots, then 512x512', async (t)
   await check_sub_area_colours(page, big.body);
   await screenshot(page, 'viewer-512-areas.png');
   await page.check('#show-paths');
+});
+
+// gridsweep_plans_total{outcome="cancelled"} of /metrics.
+async function cancelled_count() {
+  const text = await (await fetch(`${server.base_url}/metrics`)).text();
+  const line = text.split('\n').find((entry) => entry.startsWith('gridsweep_plans_total{outcome="cancelled"}'));
+  return line ? Number(line.split(' ').pop()) : 0;
+}
+
+test('an async plan shows that it is running and for how long, and Cancel stops it', async () => {
+  await page.selectOption('#example-select', 'blocks-128-16.json');
+  await page.waitForFunction(() => document.getElementById('plan-canvas').dataset.rows === '128');
+  await page.selectOption('#partitioner-select', 'darp');
+  await page.fill('#budget-input', '120');
+  await page.locator('#budget-input').blur();
+  const cancelled_before = await cancelled_count();
+  const [posted] = await Promise.all([
+    page.waitForResponse((r) => r.url().endsWith('/v1/plans') && r.request().method() === 'POST'),
+    page.click('#plan-button'),
+  ]);
+  assert.equal(posted.status(), 202);
+  assert.equal(posted.request().postDataJSON().options.timeout_ms, 120000, 'the budget goes out in milliseconds');
+  const { id } = await posted.json();
+  // The progress line names the plan, its state and the seconds it has run.
+  await page.waitForFunction(() => {
+    const text = document.getElementById('plan-progress-text').textContent;
+    const seconds = Number(/· ([0-9.]+) s/.exec(text)?.[1]);
+    return /running/.test(text) && seconds >= 1.5;
+  });
+  const progress = await page.locator('#plan-progress-text').textContent();
+  assert.match(progress, new RegExp(`^Plan ${id}: running · [0-9.]+ s \\(budget 120\\.0 s\\)$`));
+  assert.equal(await page.locator('#plan-button').isDisabled(), true, 'one plan at a time');
+  await screenshot(page, 'viewer-async-running.png');
+
+  const [deleted] = await Promise.all([
+    page.waitForResponse((r) => r.url().endsWith(`/v1/plans/${id}`) && r.request().method() === 'DELETE'),
+    page.click('#cancel-button'),
+  ]);
+  assert.equal(deleted.status(), 204);
+  await page.locator('#plan-progress').waitFor({ state: 'hidden' });
+  await page.waitForFunction(() => /cancelled after/.test(document.getElementById('status').textContent));
+  assert.match(await page.locator('#metrics').textContent(), /Plan the map/, 'no plan is drawn');
+  assert.equal(await page.locator('#plan-button').isDisabled(), false);
+  await screenshot(page, 'viewer-async-cancelled.png');
+  // The server stopped the planner (the plan ends as cancelled in its
+  // figures, long before its budget) and keeps no record of it.
+  assert.equal((await fetch(`${server.base_url}/v1/plans/${id}`)).status, 404);
+  for (let waited = 0; (await cancelled_count()) === cancelled_before; waited += 100) {
+    assert.ok(waited < 20000, 'the cancelled plan stops within 20 s');
+    await sleep(100);
+  }
+  const list = await (await fetch(`${server.base_url}/v1/plans?limit=50`)).json();
+  assert.ok(!list.plans.some((plan) => plan.id === id), 'the cancelled plan is not listed');
+});
+
+test('a plan that misses its time budget says so and what to do', async () => {
+  await page.fill('#budget-input', '0.2');
+  await page.locator('#budget-input').blur();
+  const exchange = await plan_with_click(page);
+  assert.equal(exchange.status, 504, JSON.stringify(exchange.body));
+  await page.locator('#error-banner:not([hidden])').waitFor();
+  const banner = await page.locator('#error-banner').textContent();
+  assert.ok(banner.includes(exchange.body.detail), `the server's sentence is shown: ${banner}`);
+  assert.match(banner, /time budget/i, 'the banner says what to change');
+  await screenshot(page, 'viewer-budget-missed.png');
+  await page.fill('#budget-input', '');
+  await page.locator('#budget-input').blur();
+  await page.selectOption('#partitioner-select', 'rpep');
 });
 
 test('an unknown plan id shows the API\'s 404 over an example map', async () => {
