@@ -49,6 +49,12 @@ function wire_controls() {
     state.model.options.partitioner = event.target.value;
     if (state.plan) set_status('Options changed: plan again to apply them.');
   });
+  // auto is the server's default, so the request leaves it out.
+  el('pattern-select').addEventListener('change', (event) => {
+    if (event.target.value === 'auto') delete state.model.options.pattern;
+    else state.model.options.pattern = event.target.value;
+    if (state.plan) set_status('Options changed: plan again to apply them.');
+  });
   option_input('k1-input', 'k1', Number);
   option_input('k2-input', 'k2', Number);
   option_input('supplemental-input', 'supplemental_paths', Number);

@@ -18,6 +18,7 @@ const kRobotFields = {
 
 const kOptionLabels = {
   partitioner: 'Partitioner',
+  pattern: 'Pattern',
   k1: 'k1 (distance)',
   k2: 'k2 (angle)',
   supplemental_paths: 'Supplemental paths',

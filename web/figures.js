@@ -13,7 +13,7 @@ const kHelp = {
   makespan_s: 'When the last robot finishes: the largest estimated duration (path length ÷ speed + turns × turn time).',
   llp: 'Length of the longest path, in cells: the plan\'s makespan when every robot has the same speed.',
   makespan_m: 'Length of the longest path in metres ((cells − 1) × coverage cell).',
-  tpt: 'Turns on the path with the most turns (a quarter turn counts 1, a reversal 2).',
+  tpt: 'Turns on all paths together (a quarter turn counts 1, a reversal 2).',
   lower_bound: 'LB = ceil(free cells ÷ robots): no plan\'s longest path can be shorter.',
   lower_bound_m: 'The lower bound LB in metres: no plan\'s longest path can be shorter.',
   llp_ratio: 'llp ÷ LB: 1.000 is the best possible; 1.050 is 5 % above the bound.',
@@ -34,6 +34,7 @@ const kHelp = {
   refine_stopped_by: 'What ended the refinement: converged, its iteration budget, its time limit, or the plan\'s deadline.',
   first_partition: 'The split the refinement started from.',
   algorithm: 'The partitioner and the path planner used.',
+  pattern: 'How the paths are laid out: spanning trees or lanes. Under the auto pattern, the one that finishes soonest (turns counted at the turn cost) wins.',
   map_frame: 'The coverage grid the plan is made on: its size, cell, frame and origin.',
   id: 'The id the plan is stored under (GET /v1/plans/{id}).',
 };
@@ -44,7 +45,7 @@ const kMetricRows = [
   ['makespan_s', 'Makespan (s)', 1, 'metres'],
   ['llp', 'Longest path, llp (cells)', 0, 'cells'],
   ['makespan_m', 'Longest path, llp (m)', 2, 'metres'],
-  ['tpt', 'Most turns on a path, tpt', 0],
+  ['tpt', 'Total turns, tpt', 0],
   ['lower_bound', 'Lower bound, LB (cells)', 0, 'cells'],
   ['lower_bound_m', 'Lower bound, LB (m)', 2, 'metres'],
   ['llp_ratio', 'llp / LB', 3],
@@ -148,8 +149,12 @@ export function render_metrics() {
   }
   const algorithm = response.algorithm;
   if (algorithm) {
-    const text = [algorithm.partitioner, algorithm.path_planner].filter(Boolean).join(' + ');
+    // Lanes share the map out themselves: the partitioner plays no part.
+    const text = algorithm.path_planner === 'lanes' ? 'lanes' : [algorithm.partitioner, algorithm.path_planner].filter(Boolean).join(' + ');
     body.appendChild(metric_row('algorithm', 'Algorithm', text));
+    const pattern = algorithm.path_planner === 'lanes' ? 'lanes' : 'spanning trees';
+    const asked = algorithm.pattern ?? 'auto'; // present only when the request chose one
+    body.appendChild(metric_row('pattern', 'Pattern', asked === 'auto' ? `${pattern} (won under auto)` : pattern));
   }
   const frame = response.map_frame;
   if (frame) {

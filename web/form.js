@@ -10,6 +10,7 @@ export function sync_form() {
   el('rows-input').value = model.rows;
   el('cols-input').value = model.cols;
   el('partitioner-select').value = model.options.partitioner ?? 'rpep';
+  el('pattern-select').value = model.options.pattern ?? 'auto';
   el('k1-input').value = model.options.k1 ?? '';
   el('k2-input').value = model.options.k2 ?? '';
   el('supplemental-input').value = model.options.supplemental_paths ?? '';

@@ -529,6 +529,20 @@ test('options reach the request', async () => {
   await page.selectOption('#partitioner-select', 'rpep');
 });
 
+test('the pattern reaches the request and the figures say which one made the plan', async () => {
+  await page.selectOption('#pattern-select', 'lanes');
+  const lanes = await plan_with_click(page);
+  assert.equal(lanes.request.options.pattern, 'lanes');
+  assert.equal(lanes.status, 200, JSON.stringify(lanes.body));
+  assert.equal(lanes.body.algorithm.path_planner, 'lanes');
+  await page.locator('[data-metric="pattern"]').filter({ hasText: 'lanes' }).waitFor();
+  await screenshot(page, 'viewer-lanes.png');
+  await page.selectOption('#pattern-select', 'auto');
+  const auto = await plan_with_click(page);
+  assert.equal(auto.request.options.pattern, undefined, 'auto is the default and is left out');
+  await page.locator('[data-metric="pattern"]').filter({ hasText: 'won under auto' }).waitFor();
+});
+
 test('a request saved from the page loads back into the editor', async () => {
   const [download] = await Promise.all([page.waitForEvent('download'), page.click('#save-button')]);
   const saved = JSON.parse(fs.readFileSync(await download.path(), 'utf8'));
