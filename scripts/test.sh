@@ -76,7 +76,7 @@ stage_fast() {
 stage_asan() {
   configure build-asan -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS=-O1 \
     -DGRIDSWEEP_SANITIZE=address,undefined &&
-    build_test_folders build-asan support core coverage partition refine api maps export server fuzz &&
+    build_test_folders build-asan support core coverage partition refine lanes api maps export server fuzz &&
     GRIDSWEEP_PROPERTY_MAPS=25 run_ctest build-asan -L '^(unit|api|server|fuzz)$'
 }
 

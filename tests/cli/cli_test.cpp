@@ -245,7 +245,8 @@ TEST_F(Cli, StampsVda5050OrdersWithTheClockAndTheManufacturer) {
       gridsweep("plan --format vda5050 --manufacturer acme " + quoted(kExamples / "small.request.json"));
   const auto after = std::chrono::system_clock::now();
   ASSERT_EQ(run.status, 0) << run.err;
-  for (const json& order : json::parse(run.out)["orders"]) {
+  const json orders = json::parse(run.out)["orders"];
+  for (const json& order : orders) {
     EXPECT_EQ(order["manufacturer"], "acme");
     std::tm utc{};
     const std::string stamp = order["timestamp"];

@@ -123,8 +123,8 @@ TEST_F(Exports, Vda5050OrdersCarryTheManufacturerAskedFor) {
   auto answer =
       server_.client().Get("/v1/plans/" + id + "/export?format=vda5050&manufacturer=acme%20robotics");
   ASSERT_TRUE(answer && answer->status == 200) << (answer ? answer->body : "");
-  for (const auto& order : json::parse(answer->body)["orders"])
-    EXPECT_EQ(order["manufacturer"], "acme robotics");
+  const json orders = json::parse(answer->body)["orders"];
+  for (const auto& order : orders) EXPECT_EQ(order["manufacturer"], "acme robotics");
   auto bad = server_.client().Get("/v1/plans/" + id + "/export?format=vda5050&manufacturer=a%2Fb");
   ASSERT_TRUE(bad);
   EXPECT_EQ(bad->status, 400);
