@@ -72,6 +72,15 @@ install_packages() {
   local apt=(env DEBIAN_FRONTEND=noninteractive apt-get -o DPkg::Lock::Timeout=600 -y -q)
   as_root "${apt[@]}" update
   as_root "${apt[@]}" install --no-install-recommends "${missing[@]}"
+  # The PostgreSQL tests start a server of their own. Debian makes a "main"
+  # cluster and starts it when it installs the server; the quick start needs
+  # no database server running, so the cluster this install made goes again.
+  if printf '%s\n' "${missing[@]}" | grep -qx postgresql && command -v pg_lsclusters >/dev/null 2>&1; then
+    local version
+    for version in $(pg_lsclusters -h | awk '$2 == "main" {print $1}'); do
+      as_root pg_dropcluster --stop "$version" main
+    done
+  fi
 }
 
 # npm ci is slow even when nothing changed, so it runs only when the manifest
