@@ -421,8 +421,10 @@ void HttpService::post_repair(const httplib::Request& req, httplib::Response& re
     return reply_problem(
         res, make_problem(ErrorCode::kUnsupportedMediaType, "send the repair as application/json"));
   }
+  std::optional<std::string> key;
+  if (auto problem = read_idempotency_key(req, key)) return reply_problem(res, *problem);
   const bool async = wants_async(req);
-  ServiceAnswer answer = plans_.repair(req.matches[1], req.body, async);
+  ServiceAnswer answer = plans_.repair(req.matches[1], req.body, async, key);
   if (answer.problem && answer.status == 422) metrics_.count_plan(PlanOutcome::kInvalid);
   if (async && !answer.problem) res.set_header("Preference-Applied", "respond-async");
   if (!answer.plan_id.empty()) res.set_header("Location", "/v1/plans/" + answer.plan_id);

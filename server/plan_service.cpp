@@ -165,7 +165,8 @@ std::optional<StoredPlan> PlanService::done_plan(const std::string& id, std::str
   return row;
 }
 
-ServiceAnswer PlanService::repair(const std::string& id, std::string_view body, bool async) {
+ServiceAnswer PlanService::repair(const std::string& id, std::string_view body, bool async,
+                                  const std::optional<std::string>& key) {
   ServiceAnswer refusal;
   const auto row = done_plan(id, "repaired", refusal);
   if (!row) return refusal;
@@ -184,10 +185,15 @@ ServiceAnswer PlanService::repair(const std::string& id, std::string_view body, 
     return answer;
   }
   auto& repair = std::get<api::RepairRequest>(built);
-  auto job = std::make_shared<Job>(new_plan_id(), std::move(repair.request), std::move(repair.body),
-                                   now_epoch_ms(), async);
-  job->repair_of = row->id;
-  return async ? answer_later(job) : answer_now(job);
+  auto answer_repair = [&] {
+    auto job =
+        std::make_shared<Job>(new_plan_id(), std::move(repair.request), repair.body, now_epoch_ms(), async);
+    job->repair_of = row->id;
+    return async ? answer_later(job) : answer_now(job);
+  };
+  // The remainder's text follows from the plan and the repair body alone,
+  // so a retry of the same repair builds the very body its first try stored.
+  return key ? under_key(*key, repair.body, async, answer_repair) : answer_repair();
 }
 
 ServiceAnswer PlanService::answer_now(const std::shared_ptr<Job>& job) {
@@ -516,6 +522,13 @@ constexpr std::int64_t kKeyLifetimeMs = 24LL * 3'600'000;
 ServiceAnswer PlanService::plan_with_key(const std::string& key, api::PlanRequest request, std::string body,
                                          bool async) {
   body = without_bom(std::move(body));
+  return under_key(key, body, async, [&] {
+    return async ? plan_later(std::move(request), body) : plan_now(std::move(request), body);
+  });
+}
+
+ServiceAnswer PlanService::under_key(const std::string& key, const std::string& body, bool async,
+                                     const std::function<ServiceAnswer()>& answer_first) {
   {
     std::lock_guard lock(keys_mutex_);
     if (keys_in_flight_.contains(key)) {
@@ -525,7 +538,7 @@ ServiceAnswer PlanService::plan_with_key(const std::string& key, api::PlanReques
     if (auto earlier = replay(key, body, async)) return std::move(*earlier);
     keys_in_flight_.insert(key);
   }
-  ServiceAnswer answer = async ? plan_later(std::move(request), body) : plan_now(std::move(request), body);
+  ServiceAnswer answer = answer_first();
   std::lock_guard lock(keys_mutex_);
   keys_in_flight_.erase(key);
   // Only a plan that was stored or accepted binds the key: a refused or

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <condition_variable>
 #include <cstdint>
+#include <functional>
 #include <future>
 #include <memory>
 #include <mutex>
@@ -66,8 +67,11 @@ class PlanService {
   /// Repairs the done plan `id` with the repair body `body`: a new stored
   /// plan (answered now, or queued when `async`) whose result has
   /// repair_of. 404 for an unknown id, 409 unless the plan is done, 422 for
-  /// a bad repair; nothing stored changes on a refusal.
-  ServiceAnswer repair(const std::string& id, std::string_view body, bool async);
+  /// a bad repair; nothing stored changes on a refusal. Under an
+  /// Idempotency-Key (`key`) it is answered as plan_with_key answers: the
+  /// same repair of the same plan again gives the plan it made.
+  ServiceAnswer repair(const std::string& id, std::string_view body, bool async,
+                       const std::optional<std::string>& key = std::nullopt);
   ServiceAnswer find(const std::string& id);
   /// A page of plans, newest first; next_cursor when more follow.
   ServiceAnswer list(const PlanFilter& filter);
@@ -112,6 +116,12 @@ class PlanService {
   void dispatch(ClaimedPlan claimed);
   void renew_claims();
   void stop_store_loop();
+  /// `answer_first` (a plan or a repair of `body`) under an Idempotency-Key:
+  /// the answer of the key's plan when the key was used in the last 24
+  /// hours (replay), else answer_first's, which binds the key when it stores
+  /// or accepts a plan.
+  ServiceAnswer under_key(const std::string& key, const std::string& body, bool async,
+                          const std::function<ServiceAnswer()>& answer_first);
   std::optional<ServiceAnswer> replay(const std::string& key, const std::string& body, bool async);
 
   const ServerConfig config_;

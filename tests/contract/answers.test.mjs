@@ -159,9 +159,13 @@ test('refused requests are problem documents as declared', async () => {
 test('a repair of a done plan is a new plan; refused repairs are problems', async () => {
   const { json } = await exchange('POST', '/v1/plans', { body: small() });
   const robots = json.robots.map((robot) => ({ id: robot.id, progress: Math.ceil(robot.path.length / 2) }));
-  const repaired = await exchange('POST', `/v1/plans/${json.id}/repair`, { body: { robots } });
+  const keyed = { body: { robots }, headers: { 'Idempotency-Key': 'contract-repair' } };
+  const repaired = await exchange('POST', `/v1/plans/${json.id}/repair`, keyed);
   assert.equal(repaired.response.status, 200);
   assert.equal(repaired.json.repair_of, json.id);
+  const replayed = await exchange('POST', `/v1/plans/${json.id}/repair`, keyed);
+  assert.equal(replayed.response.headers.get('idempotent-replayed'), 'true');
+  assert.equal(replayed.json.id, repaired.json.id);
   const later = await exchange('POST', `/v1/plans/${repaired.json.id}/repair`, {
     body: { robots: robots.map((r) => ({ id: r.id, progress: 1 })) },
     headers: { Prefer: 'respond-async' },

@@ -28,6 +28,31 @@ class Repairs : public ::testing::Test {
   TestServer server_;
 };
 
+TEST_F(Repairs, TheSameRepairUnderOneIdempotencyKeyIsOnePlan) {
+  auto client = server_.client();
+  const std::string id = plan_of_two(client);
+  const httplib::Headers key{{"Idempotency-Key", "repair-1"}};
+  auto first = client.Post("/v1/plans/" + id + "/repair", key, kRepair, "application/json");
+  ASSERT_TRUE(first);
+  ASSERT_EQ(first->status, 200) << first->body;
+  auto again = client.Post("/v1/plans/" + id + "/repair", key, kRepair, "application/json");
+  ASSERT_TRUE(again);
+  EXPECT_EQ(again->status, 200) << again->body;
+  EXPECT_EQ(again->body, first->body);
+  EXPECT_EQ(again->get_header_value("Idempotent-Replayed"), "true");
+  // Another repair, or a plan, under the same key is refused, not planned.
+  const std::string other = R"({"robots": [{"id": "r1", "progress": 1}, {"id": "r2", "progress": 1}]})";
+  auto refused = client.Post("/v1/plans/" + id + "/repair", key, other, "application/json");
+  ASSERT_TRUE(refused);
+  EXPECT_EQ(refused->status, 422) << refused->body;
+  auto plan = client.Post("/v1/plans", key, plan_body(kMap, {{0, 0}}), "application/json");
+  ASSERT_TRUE(plan);
+  EXPECT_EQ(plan->status, 422) << plan->body;
+  auto original = client.Get("/v1/plans/" + id);
+  ASSERT_TRUE(original);
+  EXPECT_EQ(json::parse(original->body)["repairs"].size(), 1U) << original->body;
+}
+
 TEST_F(Repairs, ARepairIsANewPlanThatTheOriginalLists) {
   auto client = server_.client();
   const std::string id = plan_of_two(client);
