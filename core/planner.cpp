@@ -219,11 +219,14 @@ Plan plan_in(const Problem& problem, const PlanOptions& options, Pattern pattern
 /// finishes strictly sooner (so today's plan stays on a tie), and only
 /// when it is ready by the deadline. Without the refinement the plan is
 /// the paper's (options.refine false promises that), so lanes are not
-/// weighed then.
+/// weighed then; nor at turn cost 0, where the objective is length alone
+/// and lanes' tours, which balance worse, lost on every bench request
+/// while they cost the default plan up to a second on the largest maps
+/// (docs/decisions/0012).
 Plan plan_auto(const Problem& problem, const PlanOptions& options, const Deadline& deadline,
                Clock::time_point t0) {
   Plan tree = plan_in(problem, options, Pattern::kSpanningTree, deadline, t0);
-  if (!options.refine) return tree;
+  if (!options.refine || options.turn_cost <= 0.0) return tree;
   const double tree_time = lanes::finish_time(problem, tree.paths, options.turn_cost);
   try {
     // With every free cell to cover, lanes whose shares alone take as long

@@ -90,6 +90,10 @@ TEST(LanesProperties, AutoIsValidAndNeverFinishesLaterThanSpanningTreesOn60Maps)
       const double tree_time = lanes::finish_time(problem, tree.paths, turn_cost);
       const double chosen_time = lanes::finish_time(problem, chosen.paths, turn_cost);
       EXPECT_LE(chosen_time, tree_time) << "map " << k << " turn cost " << turn_cost;
+      // At turn cost 0 auto weighs no lanes: today's plan, as today.
+      if (turn_cost == 0.0) {
+        EXPECT_EQ(chosen.pattern, Pattern::kSpanningTree) << "map " << k;
+      }
       if (chosen.pattern == Pattern::kSpanningTree) {
         // A tie keeps today's plan itself.
         EXPECT_EQ(chosen.partition.owner, tree.partition.owner) << "map " << k;

@@ -191,8 +191,8 @@ TEST(RefineStarts, ASmallBudgetStartsFromTheCompactSplit) {
     const Problem problem = generated(static_cast<std::uint64_t>(seed));
     PlanOptions tight;
     tight.refine_iterations = 2 * problem.robot_count();
-    // The refinement's start is what is looked at: lanes, which auto may
-    // prefer on so small a budget, have none.
+    // The refinement's start is what is looked at, so the plan is asked
+    // in spanning trees (lanes have no refinement start).
     tight.pattern = Pattern::kSpanningTree;
     ASSERT_FALSE(refine_searches_partition(problem, tight));
     const Plan planned = plan(problem, tight);
