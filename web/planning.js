@@ -52,7 +52,9 @@ function begin(job) {
 
 function end(job) {
   clearInterval(job.ticker);
-  if (state.job === job) state.job = null;
+  // A followed plan the page moved on from may end after the next began.
+  if (state.job && state.job !== job) return;
+  state.job = null;
   el('plan-progress').hidden = true;
   const button = el('plan-button');
   button.disabled = false;
@@ -73,7 +75,7 @@ const sleep = (ms) => new Promise((resolve) => setTimeout(resolve, ms));
 async function wait_for_result(job) {
   for (;;) {
     await sleep(kPollMs);
-    if (job.cancelled) return null;
+    if (job.cancelled || job.abandoned?.()) return null;
     let record;
     try {
       record = await get_plan(job.id);
@@ -82,7 +84,7 @@ async function wait_for_result(job) {
       if (job.cancelled && error instanceof ApiError && error.status === 404) return null;
       throw error;
     }
-    if (job.cancelled) return null;
+    if (job.cancelled || job.abandoned?.()) return null;
     set_phase(job, record.status);
     if (record.status === 'done') return record.result;
     if (record.status === 'failed') {
@@ -124,6 +126,36 @@ function draw_result(body) {
   show_plan();
   if (body.id) history.replaceState(null, '', `?plan=${encodeURIComponent(body.id)}`);
   set_status(`Planned: ${plan_summary_text(body)}.`);
+}
+
+// A stored plan that is still queued or running (opened by its address or
+// from the recent list) is followed as the page's own plans are: progress,
+// Cancel, and its result drawn once done. `abandoned` says when the page
+// has moved on to another plan, which ends the following (not the plan).
+export async function follow_plan(record, abandoned) {
+  if (state.job && !state.job.abandoned?.()) return;
+  const submitted = Date.parse(record.submitted_at ?? '');
+  const started = performance.now() - (Number.isFinite(submitted) ? Math.max(0, Date.now() - submitted) : 0);
+  const job = { id: record.id, status: record.status, started, cancelled: false, budget: budget_text(), abandoned };
+  state.job = job;
+  begin(job);
+  const edits = state.edits;
+  try {
+    const result = await wait_for_result(job);
+    if (!result || abandoned()) return;
+    if (edits !== state.edits) {
+      set_status(`Plan ${job.id} is done, but the map changed meanwhile: plan again, or open it from the recent plans.`);
+      return;
+    }
+    draw_result({ ...result, id: result.id ?? job.id });
+    refresh_recent();
+  } catch (error) {
+    if (!(error instanceof ApiError)) throw error;
+    show_error(error);
+    refresh_recent();
+  } finally {
+    end(job);
+  }
 }
 
 export async function plan() {

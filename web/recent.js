@@ -1,15 +1,15 @@
-// Stored plans: the list of recent plans, and opening one (waiting for it
-// while it is still being planned).
+// Stored plans: the list of recent plans, and opening one (one still being
+// planned is followed by planning.js, with its progress and Cancel).
 
 import { ApiError, get_plan, list_plans } from './api.js';
 import { PlanRequestModel, RequestError } from './model.js';
 import { MapFileError } from './world.js';
 import { mark_other_in_select } from './files.js';
 import { el, format_number, hide_errors, set_status, show_error, state } from './page.js';
+import { follow_plan } from './planning.js';
 import { adopt_coverage_grid, set_model } from './scene.js';
 
 const kRecentLimit = 10;
-const kPollMs = 700;
 const kNamesKey = 'gridsweep.plan-names';
 const kMaxNames = 200;
 
@@ -78,29 +78,27 @@ export async function open_stored_plan(id) {
   hide_errors();
   set_status(`Opening plan ${id}…`);
   try {
-    for (;;) {
-      const record = await get_plan(id);
-      if (token !== state.open_token) return true;
-      const model = PlanRequestModel.from_request(record.request);
-      mark_other_in_select(`Stored plan ${id}`);
-      if (record.status === 'done' && record.result) {
-        adopt_coverage_grid(model, record.result);
-        set_model(model, { id: record.id ?? id, response: record.result });
-        mark_open_plan();
-        set_status(`Stored plan ${id}, submitted ${record.submitted_at ?? ''}.`);
-        return true;
-      }
-      if (record.status === 'failed') {
-        set_model(model, null);
-        const problem = record.error ?? {};
-        show_error(new ApiError(problem.detail ?? problem.title ?? 'The plan failed.', problem.status ?? 0, problem));
-        return true;
-      }
-      if (!state.model || state.model !== model) set_model(model, null);
-      set_status(`Plan ${id} is ${record.status}; waiting for it…`);
-      await new Promise((resolve) => setTimeout(resolve, kPollMs));
-      if (token !== state.open_token) return true;
+    const record = await get_plan(id);
+    if (token !== state.open_token) return true;
+    const model = PlanRequestModel.from_request(record.request);
+    mark_other_in_select(`Stored plan ${id}`);
+    if (record.status === 'done' && record.result) {
+      adopt_coverage_grid(model, record.result);
+      set_model(model, { id: record.id ?? id, response: record.result });
+      mark_open_plan();
+      set_status(`Stored plan ${id}, submitted ${record.submitted_at ?? ''}.`);
+      return true;
     }
+    set_model(model, null);
+    if (record.status === 'failed') {
+      const problem = record.error ?? {};
+      show_error(new ApiError(problem.detail ?? problem.title ?? 'The plan failed.', problem.status ?? 0, problem));
+      return true;
+    }
+    // Queued or running: followed with its progress and Cancel.
+    set_status(`Plan ${id} is ${record.status}…`);
+    follow_plan({ ...record, id: record.id ?? id }, () => token !== state.open_token);
+    return true;
   } catch (error) {
     if (error instanceof ApiError || error instanceof RequestError || error instanceof MapFileError) {
       show_error(error, `Plan ${id} could not be opened`);

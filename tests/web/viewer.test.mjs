@@ -1123,6 +1123,30 @@ test('an async plan shows that it is running and for how long, and Cancel stops 
   assert.ok(!list.plans.some((plan) => plan.id === id), 'the cancelled plan is not listed');
 });
 
+test('a stored plan opened while it runs shows its progress, and Cancel stops it', async () => {
+  // Posted by another client (DARP on 128x128 runs for half a minute): the
+  // page learns of it only from its address.
+  const request = JSON.parse(fs.readFileSync(path.join(kHere, '..', '..', 'web', 'examples', 'blocks-128-16.json'), 'utf8'));
+  request.options = { ...request.options, partitioner: 'darp', timeout_ms: 120000 };
+  const posted = await fetch(`${server.base_url}/v1/plans`, {
+    method: 'POST',
+    headers: { 'Content-Type': 'application/json', Prefer: 'respond-async' },
+    body: JSON.stringify(request),
+  });
+  assert.equal(posted.status, 202);
+  const { id } = await posted.json();
+  await page.goto(`${server.base_url}/?plan=${id}`);
+  await page.waitForFunction((plan) => new RegExp(`^Plan ${plan}: (queued|running) · `).test(document.getElementById('plan-progress-text').textContent), id);
+  await screenshot(page, 'viewer-stored-running.png');
+  const [deleted] = await Promise.all([
+    page.waitForResponse((r) => r.url().endsWith(`/v1/plans/${id}`) && r.request().method() === 'DELETE'),
+    page.click('#cancel-button'),
+  ]);
+  assert.equal(deleted.status(), 204);
+  await page.locator('#plan-progress').waitFor({ state: 'hidden' });
+  assert.equal((await fetch(`${server.base_url}/v1/plans/${id}`)).status, 404);
+});
+
 test('a plan that misses its time budget says so and what to do', async () => {
   await page.fill('#budget-input', '0.2');
   await page.locator('#budget-input').blur();
