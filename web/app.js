@@ -13,6 +13,7 @@ import { set_time, slider_time, start_playback, stop_playback } from './playback
 import { cancel_plan, plan } from './planning.js';
 import { open_stored_plan, refresh_recent } from './recent.js';
 import { after_edit, step_history } from './scene.js';
+import './unreachable.js';
 
 function option_input(id, key, parse) {
   el(id).addEventListener('change', (event) => {

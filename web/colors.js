@@ -10,6 +10,9 @@
 export const kObstacleRgb = [43, 47, 54];
 export const kFreeRgb = [238, 241, 244];
 export const kUnassignedRgb = [178, 184, 192];
+// Cells marked for a refusal (unreachable.js), drawn on a map with no plan:
+// a warm red, far in lightness from both the free cells and the obstacles.
+export const kMarkedRgb = [214, 64, 40];
 
 // Beyond this many robots, hues step by the golden angle.
 const kPickedColours = 64;

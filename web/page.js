@@ -40,6 +40,14 @@ export function hide_errors() {
   banner.replaceChildren();
   clear_field_errors(document);
   renderer.set_error_robots([]);
+  renderer.set_highlight([]);
+}
+
+// Parts that offer a fix for a kind of refusal (unreachable.js) register
+// here: each is called with the problem document and the banner.
+const refusal_fixes = [];
+export function on_refusal(offer) {
+  refusal_fixes.push(offer);
 }
 
 // What the person at the page can do about an answer, by its status.
@@ -69,6 +77,7 @@ export function show_error(error, what = 'The request was not planned') {
     banner.appendChild(list);
     renderer.set_error_robots(show_field_errors(document, errors, state.model).robots);
   }
+  for (const offer of refusal_fixes) offer(problem, banner);
   const advice = error instanceof ApiError ? kAdvice[error.status] : undefined;
   if (advice) {
     const line = document.createElement('p');

@@ -2,7 +2,7 @@
 // paths) is drawn once into cached layers; a frame of the playback only
 // blits them and draws what moves, so 512x512 maps play smoothly.
 
-import { area_rgb, path_rgb, css_rgb, kObstacleRgb, kFreeRgb, kUnassignedRgb } from './colors.js';
+import { area_rgb, path_rgb, css_rgb, kObstacleRgb, kFreeRgb, kMarkedRgb, kUnassignedRgb } from './colors.js';
 
 const kMaxCellCssPx = 48;
 const kMinViewCssPx = 240;
@@ -28,6 +28,7 @@ export class PlanRenderer {
     this.steps_ = null; // per robot, or null: every robot at time_
     this.cursor_ = null;
     this.error_robots_ = new Set();
+    this.highlight_ = new Set(); // cells marked for a refusal (r * cols + c)
     this.show_paths_ = true;
     this.cell_px_ = 1;
     this.base_layer_ = null;
@@ -77,6 +78,15 @@ export class PlanRenderer {
 
   set_error_robots(indexes) {
     this.error_robots_ = new Set(indexes);
+    this.draw();
+  }
+
+  // Cells to mark (r * cols + c), such as those no robot can reach.
+  set_highlight(cells) {
+    if (this.highlight_.size === 0 && cells.length === 0) return;
+    this.highlight_ = new Set(cells);
+    this.canvas_.dataset.highlighted = String(this.highlight_.size);
+    if (this.model_) this.render_layers_();
     this.draw();
   }
 
@@ -154,6 +164,7 @@ export class PlanRenderer {
       little_endian ? ((255 << 24) | (blue << 16) | (green << 8) | red) >>> 0 : ((red << 24) | (green << 16) | (blue << 8) | 255) >>> 0;
     const obstacle = pack(kObstacleRgb);
     const free = pack(this.plan_ ? kUnassignedRgb : kFreeRgb);
+    const marked = pack(kMarkedRgb);
     const palette = (this.plan_?.robots ?? []).map((_, index) => pack(area_rgb(this.colour_(index))));
     const assignment = this.plan_?.assignment;
     const colours = new Uint32Array(rows * cols);
@@ -162,7 +173,7 @@ export class PlanRenderer {
       for (let c = 0; c < cols; ++c) {
         const index = r * cols + c;
         const owner = owners ? owners[c] : -1;
-        colours[index] = obstacles[index] ? obstacle : owner >= 0 ? palette[owner] ?? free : free;
+        colours[index] = obstacles[index] ? obstacle : this.highlight_.has(index) ? marked : owner >= 0 ? palette[owner] ?? free : free;
       }
     }
     return colours;

@@ -83,6 +83,8 @@ export function step_history(step) {
 // Any edit makes the drawn plan a plan of another map: drop it.
 export function after_edit({ robots_changed = false } = {}) {
   record_edit();
+  // Marks of a refusal are about the map before this edit.
+  renderer.set_highlight([]);
   state.edits += 1;
   if (state.plan) {
     state.plan = null;

@@ -32,10 +32,11 @@ const kSkip = 77;
 // Chromium logs every non-2xx fetch as a console error; the tests that ask
 // for an error on purpose expect exactly their lines: a 422 for a robot on
 // an obstacle and one for a robot on a blocked coverage cell, a 404 for an
-// unknown plan, a 400 for a refused export, and a third 422 for a robot on
+// unknown plan, a 400 for a refused export, two 422s for cells no robot
+// reaches (unreachable fixes), and a third 422 for a robot on
 // an obstacle after another's removal.
 const kExpectedErrors = [
-  [/Failed to load resource: the server responded with a status of 422/, 3],
+  [/Failed to load resource: the server responded with a status of 422/, 5],
   [/Failed to load resource: the server responded with a status of 404/, 1],
   [/Failed to load resource: the server responded with a status of 400/, 1],
 ];
@@ -1160,6 +1161,40 @@ test('a plan that misses its time budget says so and what to do', async () => {
   await page.fill('#budget-input', '');
   await page.locator('#budget-input').blur();
   await page.selectOption('#partitioner-select', 'rpep');
+});
+
+test('cells no robot reaches are marked, and either fix plans', async () => {
+  // A wall cuts the right-hand three columns off the only robot.
+  const cells = ['..#...', '..#...', '..#...', '..#...'];
+  const file = path.join(kArtifacts, 'unreachable-request.json');
+  fs.writeFileSync(file, JSON.stringify({ map: { rows: 4, cols: 6, cells }, robots: [{ id: 'r1', start: [0, 0] }] }));
+  const refuse_then = async () => {
+    await page.setInputFiles('#load-file', file);
+    await page.waitForFunction(() => document.getElementById('plan-canvas').dataset.cols === '6');
+    const refused = await plan_with_click(page);
+    assert.equal(refused.status, 422, JSON.stringify(refused.body));
+    await page.locator('#error-banner:not([hidden])').waitFor();
+    assert.equal(await page.locator('#plan-canvas').getAttribute('data-highlighted'), '12', 'the 12 cut-off cells are marked');
+  };
+  await refuse_then();
+  await screenshot(page, 'viewer-unreachable-marked.png');
+  // Plan without them: the same map, planned with unreachable "ignore".
+  const [ignored] = await Promise.all([
+    page.waitForResponse((r) => r.url().endsWith('/v1/plans') && r.request().method() === 'POST'),
+    page.click('#ignore-unreachable'),
+  ]);
+  assert.equal(ignored.request().postDataJSON().options.unreachable, 'ignore');
+  await page.waitForFunction(() => /Planned:/.test(document.getElementById('status').textContent));
+  assert.equal(await metric(page, 'unreachable_cells'), '12');
+  // Block them: an edit (Undo takes it back), then the plan covers the rest.
+  await refuse_then();
+  await page.click('#block-unreachable');
+  assert.equal(await page.locator('#plan-canvas').getAttribute('data-highlighted'), '0');
+  const blocked = await plan_with_click(page);
+  assert.equal(blocked.status, 200, JSON.stringify(blocked.body));
+  assert.deepEqual(blocked.request.map.cells, ['..####', '..####', '..####', '..####']);
+  await page.click('#undo-button');
+  assert.equal(await page.evaluate(() => document.getElementById('plan-canvas').dataset.cols), '6');
 });
 
 test('an unknown plan id shows the API\'s 404 over an example map', async () => {
