@@ -227,6 +227,22 @@ ServiceAnswer PlanService::answer_now(const std::shared_ptr<Job>& job) {
   return answer;
 }
 
+namespace {
+
+/// The 202 of a plan accepted for later: where to poll for it.
+ServiceAnswer queued_answer(const std::string& id, std::int64_t submitted_ms) {
+  ServiceAnswer answer;
+  answer.status = 202;
+  answer.plan_id = id;
+  answer.body =
+      nlohmann::ordered_json{
+          {"id", id}, {"status", "queued"}, {"submitted_at", format_timestamp(submitted_ms)}}
+          .dump();
+  return answer;
+}
+
+}  // namespace
+
 ServiceAnswer PlanService::answer_later(const std::shared_ptr<Job>& job) {
   if (readiness() != Readiness::kReady) {
     return problem_answer(api::ErrorCode::kNotReady, "the service is not taking plans right now", 1);
@@ -237,28 +253,14 @@ ServiceAnswer PlanService::answer_later(const std::shared_ptr<Job>& job) {
     // The queue is the store: whichever replica has a free worker first
     // claims the plan; this one is told to look now.
     loop_wake_.notify_one();
-    ServiceAnswer answer;
-    answer.status = 202;
-    answer.plan_id = job->id;
-    answer.body =
-        nlohmann::ordered_json{
-            {"id", job->id}, {"status", "queued"}, {"submitted_at", format_timestamp(job->submitted_ms)}}
-            .dump();
-    return answer;
+    return queued_answer(job->id, job->submitted_ms);
   }
   ServiceAnswer refused = submit(job);
   if (refused.problem) {
     store_->remove(job->id);
     return refused;
   }
-  ServiceAnswer answer;
-  answer.status = 202;
-  answer.plan_id = job->id;
-  answer.body =
-      nlohmann::ordered_json{
-          {"id", job->id}, {"status", "queued"}, {"submitted_at", format_timestamp(job->submitted_ms)}}
-          .dump();
-  return answer;
+  return queued_answer(job->id, job->submitted_ms);
 }
 
 ServiceAnswer PlanService::submit(std::shared_ptr<Job> job) {

@@ -16,20 +16,7 @@ using testing_support::MapSpec;
 
 class GeneratedMaps : public ::testing::TestWithParam<PartitionerKind> {};
 
-MapSpec spec_for(int k) {
-  static constexpr int kSizes[][2] = {{1, 9},   {3, 3},   {8, 8},   {12, 17},
-                                      {20, 20}, {25, 31}, {40, 40}, {48, 36}};
-  static constexpr double kShares[] = {0.0, 0.05, 0.15, 0.3, 0.45};
-  static constexpr int kRobots[] = {1, 2, 3, 4, 6, 8, 16, 64};
-  MapSpec spec;
-  const auto& size = kSizes[k % 8];
-  spec.rows = size[0];
-  spec.cols = size[1];
-  spec.obstacle_share = kShares[(k / 8) % 5];
-  spec.robots = kRobots[(k / 3) % 8];
-  spec.seed = 1000 + static_cast<std::uint64_t>(k);
-  return spec;
-}
+MapSpec spec_for(int k) { return testing_support::varied_spec(k, 1000); }
 
 void expect_valid_plans_on_200_maps(PartitionerKind partitioner, bool refine) {
   for (int k = 0; k < testing_support::property_map_count(200); ++k) {

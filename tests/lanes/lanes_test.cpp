@@ -22,20 +22,7 @@ using testing_support::generated_problem;
 using testing_support::is_valid_plan;
 using testing_support::MapSpec;
 
-MapSpec spec_for(int k) {
-  static constexpr int kSizes[][2] = {{1, 9},   {3, 3},   {8, 8},   {12, 17},
-                                      {20, 20}, {25, 31}, {40, 40}, {48, 36}};
-  static constexpr double kShares[] = {0.0, 0.05, 0.15, 0.3, 0.45};
-  static constexpr int kRobots[] = {1, 2, 3, 4, 6, 8, 16, 64};
-  MapSpec spec;
-  const auto& size = kSizes[k % 8];
-  spec.rows = size[0];
-  spec.cols = size[1];
-  spec.obstacle_share = kShares[(k / 8) % 5];
-  spec.robots = kRobots[(k / 3) % 8];
-  spec.seed = 3000 + static_cast<std::uint64_t>(k);
-  return spec;
-}
+MapSpec spec_for(int k) { return testing_support::varied_spec(k, 3000); }
 
 PlanOptions with(Pattern pattern, double turn_cost) {
   PlanOptions options;

@@ -88,4 +88,19 @@ Problem bench_problem(const std::string& relative_path) {
   return Problem(Grid::from_ascii(lines), robots);
 }
 
+MapSpec varied_spec(int k, std::uint64_t first_seed) {
+  static constexpr int kSizes[][2] = {{1, 9},   {3, 3},   {8, 8},   {12, 17},
+                                      {20, 20}, {25, 31}, {40, 40}, {48, 36}};
+  static constexpr double kShares[] = {0.0, 0.05, 0.15, 0.3, 0.45};
+  static constexpr int kRobots[] = {1, 2, 3, 4, 6, 8, 16, 64};
+  MapSpec spec;
+  const auto& size = kSizes[k % 8];
+  spec.rows = size[0];
+  spec.cols = size[1];
+  spec.obstacle_share = kShares[(k / 8) % 5];
+  spec.robots = kRobots[(k / 3) % 8];
+  spec.seed = first_seed + static_cast<std::uint64_t>(k);
+  return spec;
+}
+
 }  // namespace gridsweep::testing_support

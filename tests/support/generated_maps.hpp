@@ -20,6 +20,11 @@ struct MapSpec {
 /// reachable; robots "r1", "r2", ... start on distinct random free cells.
 Problem generated_problem(const MapSpec& spec);
 
+/// The k-th of a family of specs for property tests: sizes from 1x9 to
+/// 48x36, obstacle shares 0 to 0.45 and 1 to 64 robots, varied together,
+/// seeded first_seed + k.
+MapSpec varied_spec(int k, std::uint64_t first_seed);
+
 /// A benchmark request of shared/bench as a core problem (cells maps only).
 Problem bench_problem(const std::string& relative_path);
 
